@@ -159,9 +159,9 @@ describe('the in-page editor', () => {
       'vec2 sceneSDF(vec3 p) {\n  return vec2(sdSphere(p, 0.6));',
     );
     const inChunk = await settle(page);
-    expect(inChunk.errors.some((e) => e.file === 'shaders/raymarch/raymarch.glsl')).toBe(true);
+    expect(inChunk.errors.some((e) => e.file === 'shaders/raymarch/raymarchSpan.glsl')).toBe(true);
     expect(await page.$eval('.shader-editor-messages', (el) => el.textContent)).toContain(
-      'shaders/raymarch/raymarch.glsl:',
+      'shaders/raymarch/raymarchSpan.glsl:',
     );
     expect(await markedLines(page)).toEqual([]);
 

@@ -502,3 +502,97 @@ vec4 kernel(vec4 a, vec4 b, int index) { return raymarch(a.xyz, b.xyz); }`,
     expect(auto.worst).toBeLessThan(1e-3 / 0.3);
   });
 });
+
+describe('raymarchOnFloor: shapes in a box on an analytic floor', () => {
+  // A sphere standing on the floor y = 0 and a box beside it, both inside the clip box; eyes 3
+  // to 8 away above the floor, rays at the shapes, at their feet and anywhere above (floor
+  // outside the box, sky). Against float64: the nearest of the sphere, the box and the plane.
+  const SPHERE = { c: [0, 0.5, 0], r: 0.5 };
+  const BOX = { c: [1.2, 0.3, 0.4], h: [0.3, 0.3, 0.3] };
+  const CLIP = { c: [0.5, 0.5, 0.1], h: [1.0, 0.5, 0.6] };
+  const shapes = `
+#pragma glslify: sdSphere = require('../shaders/sdf/sdSphere.glsl')
+#pragma glslify: sdBox = require('../shaders/sdf/sdBox.glsl')
+float shapesSDF(vec3 p) { return min(sdSphere(p - ${vec3(SPHERE.c)}, ${lit(SPHERE.r)}), sdBox(p - ${vec3(BOX.c)}, ${vec3(BOX.h)})); }
+float sceneSDF(vec3 p) { return min(p.y, shapesSDF(p)); }`;
+  const clipped = `${shapes}
+#pragma glslify: raymarchOnFloor = require('../shaders/raymarch/raymarchOnFloor.glsl', map = shapesSDF)
+vec4 kernel(vec4 a, vec4 b, int index) { return raymarchOnFloor(a.xyz, b.xyz, 0.0, ${vec3(CLIP.c)}, ${vec3(CLIP.h)}); }`;
+  const fromEye = `${shapes}
+#pragma glslify: raymarch = require('../shaders/raymarch/raymarch.glsl', map = sceneSDF)
+vec4 kernel(vec4 a, vec4 b, int index) { return raymarch(a.xyz, b.xyz); }`;
+  // As the balanced preset marches: relative epsilon, automatic omega, slope-refined hit.
+  const DEFINES = { RAYMARCH_MAX_STEPS: 256, RAYMARCH_RELATIVE_EPSILON: 1, RAYMARCH_HIT_EPSILON: '1e-4', RAYMARCH_OMEGA: '1.9', RAYMARCH_AUTO_OMEGA: 1, RAYMARCH_HIT_SECANT: 1 };
+
+  const random = mulberry32(2024);
+  const eyes = [];
+  const dirs = [];
+  const refs = [];
+  while (eyes.length < 6000) {
+    const dir = unitVector(random);
+    const eye = [dir[0], Math.abs(dir[1]) * 0.8 + 0.1, dir[2]].map((v, k) => f32(CLIP.c[k] * (k === 1 ? 0 : 1) + v * (3 + 5 * random())));
+    const kind = random();
+    // At the shapes' volume, at their feet (just above the floor), or anywhere in front.
+    const target = kind < 0.5
+      ? CLIP.c.map((c, k) => c + (random() * 2 - 1) * CLIP.h[k])
+      : kind < 0.8
+        ? [CLIP.c[0] + (random() * 2 - 1) * 1.3 * CLIP.h[0], 0.05 * random(), CLIP.c[2] + (random() * 2 - 1) * 1.3 * CLIP.h[2]]
+        : CLIP.c.map((c, k) => c + (random() * 2 - 1) * 4);
+    const rd = normalize(sub(target, eye)).map(f32);
+    const s = sphere64(eye, rd, SPHERE.c, SPHERE.r);
+    const b = box64(eye, rd, BOX.c, BOX.h);
+    const floorT = rd[1] < 0 ? -eye[1] / rd[1] : Infinity;
+    const hits = [s.hit ? { what: 'sphere', t: s.t, cos: s.cos } : null, b.hit ? { what: 'box', t: b.t, cos: b.cos } : null, floorT < 100 ? { what: 'floor', t: floorT, cos: -rd[1] } : null].filter(Boolean);
+    const ref = hits.sort((x, y) => x.t - y.t)[0] ?? { what: 'sky' };
+    // Not judged: grazing hits, and rays that pass within the hit cone of a silhouette.
+    if (ref.what !== 'sky' && ref.cos < 0.2) continue;
+    if (ref.what !== 'sphere' && s.miss !== undefined && s.miss < 2e-3) continue;
+    if (ref.what !== 'box' && box64(eye, rd, BOX.c, BOX.h.map((h) => h + 2e-3)).hit) continue;
+    eyes.push(eye);
+    dirs.push(rd);
+    refs.push(ref);
+  }
+  const run = async (glsl) => runChecked(page, { glsl, defines: DEFINES, count: eyes.length, inputs: [pack(eyes), pack(dirs)] });
+
+  it('hits what float64 hits (floor within 1e-5 relative, shapes within the hit cone), misses the sky, in fewer steps than marching the floor from the eye', async () => {
+    const [out, eyeOut] = [await run(clipped), await run(fromEye)];
+    const tally = { sphere: 0, box: 0, floor: 0, sky: 0 };
+    let wrong = 0;
+    let worstFloor = 0;
+    let worstShape = 0;
+    let steps = 0;
+    let eyeSteps = 0;
+    let eyeWrong = 0;
+    refs.forEach((ref, i) => {
+      const [t, n, status] = [out[4 * i], out[4 * i + 1], out[4 * i + 2]];
+      tally[ref.what]++;
+      steps += n;
+      eyeSteps += eyeOut[4 * i + 1];
+      if ((eyeOut[4 * i + 2] === 1) !== (ref.what !== 'sky')) eyeWrong++;
+      if (ref.what === 'sky') {
+        if (status !== 0) wrong++;
+        return;
+      }
+      if (status !== 1) {
+        wrong++;
+        return;
+      }
+      const error = Math.abs(t - ref.t) / ref.t;
+      if (ref.what === 'floor') worstFloor = Math.max(worstFloor, error);
+      else worstShape = Math.max(worstShape, error);
+      // A hit on the wrong object lands far from the reference t.
+      if (error > 1e-2) wrong++;
+    });
+    const mean = steps / refs.length;
+    const eyeMean = eyeSteps / refs.length;
+    console.log(
+      `raymarchOnFloor: ${refs.length} rays (${Object.entries(tally).map(([k, v]) => `${v} ${k}`).join(', ')}): ${wrong} wrong; worst t floor ${sci(worstFloor)}, shapes ${sci(worstShape)}; mean steps ${mean.toFixed(2)} against ${eyeMean.toFixed(2)} marching the floor from the eye (${eyeWrong} wrong there)`,
+    );
+    expect(allFinite(out)).toBe(true);
+    expect(Math.min(...Object.values(tally))).toBeGreaterThan(300);
+    expect(wrong).toBe(0);
+    expect(worstFloor).toBeLessThan(1e-5);
+    expect(worstShape).toBeLessThan(1e-4 / 0.2 + 1e-5);
+    expect(mean).toBeLessThan(0.5 * eyeMean);
+  });
+});

@@ -58,10 +58,10 @@ describe('stripGlslComments (the element build)', () => {
 describe('the Vite glslify plugin', () => {
   it('turns a .glsl import into the bundled string and watches every chunk of its tree', async () => {
     const { result, watched } = transformWith(path.join(ROOT, 'demos/sphere/scene.glsl'));
-    expect(watched).toEqual(['shaders/sdf/sdSphere.glsl', 'shaders/raymarch/raymarch.glsl']);
+    expect(watched).toEqual(['shaders/sdf/sdSphere.glsl', 'shaders/raymarch/raymarch.glsl', 'shaders/raymarch/raymarchSpan.glsl']);
     const mod = await import(`data:text/javascript,${encodeURIComponent(result.code.replace(/if \(import\.meta\.hot\)[\s\S]*$/, ''))}`);
     expect(mod.default).toMatch(/float sdSphere\(vec3 p, float r\)/);
-    expect(mod.files).toEqual(['demos/sphere/scene.glsl', 'shaders/sdf/sdSphere.glsl', 'shaders/raymarch/raymarch.glsl']);
+    expect(mod.files).toEqual(['demos/sphere/scene.glsl', 'shaders/sdf/sdSphere.glsl', 'shaders/raymarch/raymarch.glsl', 'shaders/raymarch/raymarchSpan.glsl']);
     expect(result.code).toContain('import.meta.hot.accept');
   });
 
