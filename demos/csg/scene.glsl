@@ -1,5 +1,7 @@
 // CSG with the blog's two shapes: a box and a sphere (radius 1.25 x the box's half-size)
 // combined three ways, left to right: union, box minus sphere, intersection.
+// The scene models only what it needs (SCENE_CLIP): rays are marched only where they cross
+// the shapes' box and the floor is hit, lit and shadowed analytically.
 // Drag to orbit. The scene does not read time, so it draws once and again only on input.
 uniform vec2 resolution;
 uniform vec4 mouse;
@@ -15,9 +17,22 @@ const float SPACING = 2.6;
 const vec3 SUN = normalize(vec3(-0.5, 0.8, 0.45));
 const float TOP = 1.0; // no shape reaches above this height (the spheres' tops)
 const float PENUMBRA = 0.08; // softShadow's w
+const float FLOOR_Y = -0.8;
+// The box that holds the three shapes (the union's sphere reaches 1 from each centre).
+const vec3 SHAPES_CENTRE = vec3(0.0, 0.1, 0.0);
+const vec3 SHAPES_HALF = vec3(SPACING + 1.0, 0.9, 1.0);
 
-vec2 sceneId(vec3 p) {
-  vec2 floorPlane = vec2(p.y + 0.8, 0.0);
+// SCENE_CLIP 1 (the default): primary rays are marched only inside the shapes' box and over
+// the floor's analytic hit (raymarchOnFloor); the floor's normal is known; shadow rays march
+// the shapes alone (the floor cannot shade a point above it), only where they pass within
+// reach of the penumbra; floor points far from every shape skip AO (it is exactly 1
+// there). 0: the whole scene, floor included, is marched from the eye for every ray (the
+// benchmark's baselines, the way the seed texts write it).
+#ifndef SCENE_CLIP
+#define SCENE_CLIP 1
+#endif
+
+float shapesSDF(vec3 p) {
   // One box-and-sphere pair per column, picked by the column index.
   float column = clamp(round(p.x / SPACING), -1.0, 1.0);
   vec3 q = p - vec3(column * SPACING, 0.0, 0.0);
@@ -26,7 +41,13 @@ vec2 sceneId(vec3 p) {
   float shape = column < -0.5 ? opUnion(box, sphere)
               : column > 0.5 ? opIntersection(box, sphere)
               : opSubtraction(box, sphere);
-  return opUnionId(floorPlane, vec2(shape, column + 2.0));
+  return shape;
+}
+
+vec2 sceneId(vec3 p) {
+  vec2 floorPlane = vec2(p.y - FLOOR_Y, 0.0);
+  float column = clamp(round(p.x / SPACING), -1.0, 1.0);
+  return opUnionId(floorPlane, vec2(shapesSDF(p), column + 2.0));
 }
 
 float sceneSDF(vec3 p) {
@@ -35,7 +56,10 @@ float sceneSDF(vec3 p) {
 
 #pragma glslify: raymarch = require('../../shaders/raymarch/raymarch.glsl', map = sceneSDF)
 #pragma glslify: calcNormal = require('../../shaders/raymarch/calcNormal.glsl', map = sceneSDF)
+#pragma glslify: raymarchOnFloor = require('../../shaders/raymarch/raymarchOnFloor.glsl', map = shapesSDF)
 #pragma glslify: softShadow = require('../../shaders/raymarch/softShadow.glsl', map = sceneSDF)
+#pragma glslify: shapesShadow = require('../../shaders/raymarch/softShadow.glsl', map = shapesSDF)
+#pragma glslify: intersectBox = require('../../shaders/trace/intersectBox.glsl')
 #pragma glslify: calcAO = require('../../shaders/raymarch/calcAO.glsl', map = sceneSDF)
 #pragma glslify: lookAt = require('../../shaders/raymarch/lookAt.glsl')
 #pragma glslify: cameraRay = require('../../shaders/raymarch/cameraRay.glsl')
@@ -63,16 +87,34 @@ void main() {
   vec3 rd = cameraRay(lookAt(eye, target, 0.0), gl_FragCoord.xy, resolution, 40.0);
 
   vec3 color = skyColor(rd, SUN);
+#if SCENE_CLIP
+  vec4 hit = raymarchOnFloor(eye, rd, FLOOR_Y, SHAPES_CENTRE, SHAPES_HALF);
+#else
   vec4 hit = raymarch(eye, rd);
+#endif
   vec3 n = vec3(0.0);
   if (hit.z > 0.5) {
     vec3 p = eye + rd * hit.x;
-    n = calcNormal(p, RAYMARCH_NORMAL_EPSILON * hit.x);
+    float id = sceneId(p).y;
     // Past the height where h >= TOP - y >= PENUMBRA * t, nothing can shade the ray: stop there.
     float shadowEnd = min(12.0, (TOP - p.y) / (SUN.y - PENUMBRA));
+#if SCENE_CLIP
+    n = id < 0.5 ? vec3(0.0, 1.0, 0.0) : calcNormal(p, RAYMARCH_NORMAL_EPSILON * hit.x);
+    // Outside the shapes' box grown by PENUMBRA * shadowEnd the shapes are at least that far,
+    // so h / (PENUMBRA * t) >= 1 there: only the span inside it can shade.
+    vec3 face;
+    vec2 span = intersectBox(p, SUN, SHAPES_CENTRE, SHAPES_HALF + PENUMBRA * shadowEnd, face);
+    float shadow = span.y < 0.0 ? 1.0 : shapesShadow(p + n * 0.002, SUN, max(0.02, span.x), min(shadowEnd, span.y), PENUMBRA);
+    // AO samples reach RAYMARCH_AO_DISTANCE + 0.01 up from the floor; beyond twice that from
+    // the box every sample sees the floor alone and the occlusion is exactly 0.
+    bool open = id < 0.5 && sdBox(p - SHAPES_CENTRE, SHAPES_HALF) > 2.0 * (float(RAYMARCH_AO_DISTANCE) + 0.01);
+    float ao = open ? 1.0 : calcAO(p, n);
+#else
+    n = calcNormal(p, RAYMARCH_NORMAL_EPSILON * hit.x);
     float shadow = softShadow(p + n * 0.002, SUN, 0.02, shadowEnd, PENUMBRA);
     float ao = calcAO(p, n);
-    color = sunAndSky(albedo(p, sceneId(p).y), n, rd, SUN, shadow, ao);
+#endif
+    color = sunAndSky(albedo(p, id), n, rd, SUN, shadow, ao);
     color = mix(color, skyColor(rd, SUN), 1.0 - exp(-0.0015 * hit.x * hit.x));
   }
   gl_FragColor = vec4(debugView(linearToSrgb(color), hit, n, gl_FragCoord.xy, resolution), 1.0);

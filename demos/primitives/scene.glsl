@@ -1,7 +1,9 @@
 // Every primitive of shaders/sdf/ on the sdPlane floor, lit by a sun with soft shadows and
 // ambient occlusion. Each row of shapes sits inside a bounding box: its shapes' distances
 // are evaluated only when that box is nearer than the nearest shape so far, which keeps
-// the distance exact and skips far rows. Static: drawn once, again only on input. Drag to orbit.
+// the distance exact and skips far rows. The scene models only what it needs
+// (SCENE_CLIP): rays are marched only where they cross the shapes' box and the floor is
+// hit, lit and shadowed analytically. Static: drawn once, again only on input. Drag to orbit.
 uniform vec2 resolution;
 uniform vec4 mouse;
 
@@ -23,6 +25,19 @@ const vec3 SUN = normalize(vec3(-0.6, 0.7, 0.4));
 const float BOUND = 0.75; // every shape fits in a sphere of this radius about its centre
 const float TOP = 1.35; // no shape's bounding sphere reaches above this height
 const float PENUMBRA = 0.06; // softShadow's w
+// The box that holds every shape (the union of the row boxes below), on the floor y = 0.
+const vec3 SHAPES_CENTRE = vec3(0.0, 0.35, 0.0);
+const vec3 SHAPES_HALF = vec3(3.6, 1.0, 2.65);
+
+// SCENE_CLIP 1 (the default): primary rays are marched only inside the shapes' box and over
+// the floor's analytic hit (raymarchOnFloor); the floor's normal is known; shadow rays march
+// the shapes alone (the floor cannot shade a point above it), only where they pass within
+// reach of the penumbra; floor points far from every shape skip AO (it is exactly 1
+// there). 0: the whole scene, floor included, is marched from the eye for every ray (the
+// benchmark's baselines, the way the seed texts write it).
+#ifndef SCENE_CLIP
+#define SCENE_CLIP 1
+#endif
 
 // Each shape, unrolled (a loop over an index with a chain of ifs costs every branch on
 // SIMD GPUs and SwiftShader). Each row of shapes sits in a bounding box: the row is skipped
@@ -38,8 +53,9 @@ const float PENUMBRA = 0.06; // softShadow's w
 #define SHAPE(id, centre, expr) { vec3 q = p - centre; if ((PRIMITIVES_BOUNDS & 1) == 0 || length(q) - BOUND < best.x) { float d = expr; if (d < best.x) best = vec2(d, float(id)); } }
 #define GROUP(centre, half) if ((PRIMITIVES_BOUNDS & 2) == 0 || sdBox(p - centre, half) < best.x)
 
-vec2 sceneId(vec3 p) {
-  vec2 best = vec2(sdPlane(p, vec3(0.0, 1.0, 0.0), 0.0), 0.0);
+// The nearest shape and its id (1 to 11), without the floor. Only meaningful inside the
+// shapes' box, where the first row is always evaluated (best starts unbounded).
+vec2 shapesId(vec3 p, vec2 best) {
   GROUP(vec3(0.0, 0.35, -1.90), vec3(3.6, 1.0, 0.75)) {
   SHAPE(1, vec3(-2.85, 0.50, -1.90), sdSphere(q, 0.5));
   SHAPE(2, vec3(-0.95, 0.40, -1.90), sdBox(q, vec3(0.4)));
@@ -60,13 +76,24 @@ vec2 sceneId(vec3 p) {
   return best;
 }
 
+vec2 sceneId(vec3 p) {
+  return shapesId(p, vec2(sdPlane(p, vec3(0.0, 1.0, 0.0), 0.0), 0.0));
+}
+
 float sceneSDF(vec3 p) {
   return sceneId(p).x;
 }
 
+float shapesSDF(vec3 p) {
+  return shapesId(p, vec2(1e10, -1.0)).x;
+}
+
 #pragma glslify: raymarch = require('../../shaders/raymarch/raymarch.glsl', map = sceneSDF)
 #pragma glslify: calcNormal = require('../../shaders/raymarch/calcNormal.glsl', map = sceneSDF)
+#pragma glslify: raymarchOnFloor = require('../../shaders/raymarch/raymarchOnFloor.glsl', map = shapesSDF)
 #pragma glslify: softShadow = require('../../shaders/raymarch/softShadow.glsl', map = sceneSDF)
+#pragma glslify: shapesShadow = require('../../shaders/raymarch/softShadow.glsl', map = shapesSDF)
+#pragma glslify: intersectBox = require('../../shaders/trace/intersectBox.glsl')
 #pragma glslify: calcAO = require('../../shaders/raymarch/calcAO.glsl', map = sceneSDF)
 #pragma glslify: lookAt = require('../../shaders/raymarch/lookAt.glsl')
 #pragma glslify: cameraRay = require('../../shaders/raymarch/cameraRay.glsl')
@@ -91,15 +118,34 @@ void main() {
   vec3 rd = cameraRay(lookAt(eye, target, 0.0), gl_FragCoord.xy, resolution, 45.0);
 
   vec3 color = skyColor(rd, SUN);
+#if SCENE_CLIP
+  vec4 hit = raymarchOnFloor(eye, rd, 0.0, SHAPES_CENTRE, SHAPES_HALF);
+#else
   vec4 hit = raymarch(eye, rd);
+#endif
   vec3 n = vec3(0.0);
   if (hit.z > 0.5) {
     vec3 p = eye + rd * hit.x;
-    n = calcNormal(p, RAYMARCH_NORMAL_EPSILON * hit.x);
+    float id = sceneId(p).y;
     // Past the height where h >= TOP - y >= PENUMBRA * t, nothing can shade the ray: stop there.
     float shadowEnd = min(10.0, (TOP - p.y) / (SUN.y - PENUMBRA));
+#if SCENE_CLIP
+    n = id < 0.5 ? vec3(0.0, 1.0, 0.0) : calcNormal(p, RAYMARCH_NORMAL_EPSILON * hit.x);
+    // Outside the shapes' box grown by PENUMBRA * shadowEnd the shapes are at least that far,
+    // so h / (PENUMBRA * t) >= 1 there: only the span inside it can shade.
+    vec3 face;
+    vec2 span = intersectBox(p, SUN, SHAPES_CENTRE, SHAPES_HALF + PENUMBRA * shadowEnd, face);
+    float shadow = span.y < 0.0 ? 1.0 : shapesShadow(p + n * 0.002, SUN, max(0.02, span.x), min(shadowEnd, span.y), PENUMBRA);
+    // AO samples reach RAYMARCH_AO_DISTANCE + 0.01 up from the floor; beyond twice that from
+    // the box every sample sees the floor alone and the occlusion is exactly 0.
+    bool open = id < 0.5 && sdBox(p - SHAPES_CENTRE, SHAPES_HALF) > 2.0 * (float(RAYMARCH_AO_DISTANCE) + 0.01);
+    float ao = open ? 1.0 : calcAO(p, n);
+#else
+    n = calcNormal(p, RAYMARCH_NORMAL_EPSILON * hit.x);
     float shadow = softShadow(p + n * 0.002, SUN, 0.02, shadowEnd, PENUMBRA);
-    color = sunAndSky(albedo(p, sceneId(p).y), n, rd, SUN, shadow, calcAO(p, n));
+    float ao = calcAO(p, n);
+#endif
+    color = sunAndSky(albedo(p, id), n, rd, SUN, shadow, ao);
     color = mix(color, skyColor(rd, SUN), 1.0 - exp(-0.0008 * hit.x * hit.x));
   }
   gl_FragColor = vec4(debugView(linearToSrgb(color), hit, n, gl_FragCoord.xy, resolution), 1.0);
