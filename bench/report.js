@@ -109,14 +109,20 @@ function findings(results) {
     lines.push(
       `- **${slug}, balanced against the chapter's 100-step loop**: ${spread(balanced)} against ${spread(chapter)}; chapter over balanced, round by round: ${speed.text}; RMSE ${exp(balanced.rmse)} against ${exp(chapter.rmse)} (${pct(balanced.offShare)} against ${pct(chapter.offShare)} of pixels off by more than 2/255). The claim "no worse error and at least 1.5× faster" ${verdict(ok)}.`,
     );
+    // Where the speed comes from: the scene's clip (balanced without it) and the marcher's
+    // own knobs (the chapter's loop in the clipped scene).
+    const unclipped = rows.find((r) => r.label === 'balanced, scene not clipped');
+    const chapterClipped = rows.find((r) => r.label === "chapter's loop, scene clipped");
+    if (unclipped && chapterClipped) {
+      lines.push(
+        `  Where it comes from: the chapter's loop marches the scene as the seed texts write it, the floor in the distance and every ray from the eye; balanced marches only where rays cross the shapes' box, hits the floor analytically and skips shadow and AO where nothing can reach (\`SCENE_CLIP\`, \`raymarchOnFloor\`). Balanced without the clip: ${spread(unclipped)}, RMSE ${exp(unclipped.rmse)}, chapter over it ${ratio(chapter, unclipped).text}. The chapter's loop with the clip: ${spread(chapterClipped)}, RMSE ${exp(chapterClipped.rmse)}, ${ratio(chapterClipped, balanced).text} balanced's time. So modelling only what the scene needs gives ${ratio(unclipped, balanced).text}, the marcher's knobs (hit test, over-relaxation, steps) ${ratio(chapterClipped, balanced).text}: on this renderer the marcher alone is not 1.5× the chapter's at equal error.`,
+      );
+    }
     const cost = costBreakdown(rows, 'chapter');
     const costB = costBreakdown(rows, 'balanced');
     if (cost && costB) {
-      const own = (c) => c.parts['primary march'] + c.parts['soft shadow'];
-      const shared = cost.full - own(cost);
-      const budget = chapter.ms / 1.5 - (balanced.ms - own(costB));
       lines.push(
-        `  Why: the chapter baseline shares balanced's normals, shading and AO by construction, so the two differ only in their primary march and soft shadow: ${fmt(own(cost))} ms of the chapter's frame (primary ${fmt(cost.parts['primary march'])}, shadow ${fmt(cost.parts['soft shadow'])}), ${fmt(own(costB))} ms of balanced's (primary ${fmt(costB.parts['primary march'])}, shadow ${fmt(costB.parts['soft shadow'])}); the rest is ${fmt(shared)} ms of the chapter's. For 1.5× balanced's two would have to fit in ${fmt(budget)} ms. Its primary rays take ${pct(1 - balanced.meanSteps / chapter.meanSteps, 0)} fewer steps than the chapter's, but its march costs ${fmt((costB.parts['primary march'] / balanced.meanSteps) / (cost.parts['primary march'] / chapter.meanSteps), 2)}× as much per step (the over-relaxation's bookkeeping and the relative, slope-refined hit test), so ${fmt(costB.parts['primary march'] / cost.parts['primary march'], 2)}× the chapter's time.`,
+        `  Frame parts (table below): the chapter's primary march ${fmt(cost.parts['primary march'])} ms against balanced's ${fmt(costB.parts['primary march'])} ms at ${fmt(chapter.meanSteps)} against ${fmt(balanced.meanSteps)} mean steps per pixel; soft shadow ${fmt(cost.parts['soft shadow'])} against ${fmt(costB.parts['soft shadow'])} ms; AO ${fmt(cost.parts['ambient occlusion'])} against ${fmt(costB.parts['ambient occlusion'])} ms.`,
       );
     }
     const fastest = rows.filter((r) => r.kind !== 'cost' && r.rmse > 0 && r.rmse <= chapter.rmse && r !== chapter).sort((a, b) => a.ms - b.ms)[0];
@@ -129,15 +135,23 @@ function findings(results) {
       const describe = (r) => `${r.meanSteps.toFixed(2)} mean steps, ${pct(1 - r.meanSteps / plain.meanSteps, 1)} fewer, masks differ on ${pct(r.maskDiffVsPlain, 3)}, ${spread(r)}`;
       const saving = 1 - best.meanSteps / plain.meanSteps;
       lines.push(
-        `- **${slug}, enhanced sphere tracing against plain** (everything else as in balanced; plain, ω 1: ${fmt(plain.meanSteps, 2)} mean steps per pixel, ${spread(plain)}; every sample counted, undone ones too): the best, ${best === balanced ? "the balanced preset's automatic ω" : best.label}: ${describe(best)}${best === balanced ? '' : `; the balanced preset's: ${describe(balanced)}`}; the best fixed ω, ${bestFixed.label}: ${describe(bestFixed)}. The claim "at least 20% fewer steps, masks within 0.1%" ${verdict(saving >= 0.2 && best.maskDiffVsPlain <= 0.001)}.`,
+        `- **${slug}, enhanced sphere tracing against plain** (the scene as the demo draws it, clipped to the shapes' box; everything else as in balanced; plain, ω 1: ${fmt(plain.meanSteps, 2)} mean steps per pixel, ${spread(plain)}; every sample counted, undone ones too): the best, ${best === balanced ? "the balanced preset's automatic ω" : best.label}: ${describe(best)}${best === balanced ? '' : `; the balanced preset's: ${describe(balanced)}`}; the best fixed ω, ${bestFixed.label}: ${describe(bestFixed)}. The claim "at least 20% fewer steps, masks within 0.1%" ${verdict(saving >= 0.2 && best.maskDiffVsPlain <= 0.001)}.`,
       );
+      const plainFromEye = rows.find((r) => r.label === 'omega 1, scene not clipped');
+      const fromEye = rows.find((r) => r.label === 'balanced, scene not clipped');
+      if (plainFromEye && fromEye) {
+        const s2 = 1 - fromEye.meanSteps / plainFromEye.meanSteps;
+        lines.push(
+          `  Clipped, a ray marches only its few steps inside the box, where there is least to relax. Marching from the eye (the scene not clipped): plain ${fmt(plainFromEye.meanSteps, 2)} mean steps, balanced's automatic ω ${fmt(fromEye.meanSteps, 2)}, ${pct(s2, 1)} fewer, masks differ on ${pct(fromEye.maskDiffVsPlain, 3)}: the claim ${verdict(s2 >= 0.2 && fromEye.maskDiffVsPlain <= 0.001)} there.`,
+        );
+      }
     }
     const live = rows.find((r) => r.kind === 'uniforms');
     if (live) lines.push(`- **${slug}, defines against uniforms**: the balanced preset compiled as literals runs at ${spread(balanced)}, as live uniforms (loop bound 2048) at ${spread(live)}: ${ratio(live, balanced).text} the time.`);
     const bounds = rows.filter((r) => r.kind === 'bounds');
     if (bounds.length)
       lines.push(
-        `- **${slug}, bounding volumes** (a box around each row of shapes, the default): ${spread(balanced)} and ${fmt(balanced.meanSteps)} steps per pixel; ${bounds.map((b) => `${b.label.replace('balanced, ', '')}: ${spread(b)}, ${fmt(b.meanSteps)} steps, ${ratio(b, balanced).text} the time (RMSE ${exp(b.rmse)})`).join('; ')}.`,
+        `- **${slug}, bounding volumes** (the default: rays clipped to the shapes' box${slug === 'primitives' ? ', and a box around each row of shapes inside the distance' : ''}): ${spread(balanced)} and ${fmt(balanced.meanSteps)} steps per pixel; ${bounds.map((b) => `${b.label.replace('balanced, ', '')}: ${spread(b)}, ${fmt(b.meanSteps)} steps, ${ratio(b, balanced).text} the time (RMSE ${exp(b.rmse)})`).join('; ')}.`,
       );
   }
   const depth = results.extra.depthRange;
@@ -177,7 +191,9 @@ const presetText = (p) => `${p.steps} steps, hit ${p.eps}${p.releps ? ' × t' : 
 const referenceText = presetText(raymarchQuality.presets.reference);
 
 export function writeReport(results, dir, name = 'REPORT.md') {
-  const plots = path.join(dir, 'plots');
+  // A quick run's plots go beside its own report, leaving the full run's in place.
+  const plotDir = results.quick ? 'plots-quick' : 'plots';
+  const plots = path.join(dir, plotDir);
   fs.mkdirSync(plots, { recursive: true });
   const m = results.machine;
   const out = [
@@ -206,7 +222,7 @@ export function writeReport(results, dir, name = 'REPORT.md') {
   for (const [slug, all] of Object.entries(results.demos)) {
     const rows = all.filter((r) => r.kind !== 'cost');
     fs.writeFileSync(path.join(plots, `${slug}.svg`), plot(slug, rows));
-    out.push(`## ${slug}`, '', `![${slug}: error against time](plots/${slug}.svg)`, '');
+    out.push(`## ${slug}`, '', `![${slug}: error against time](${plotDir}/${slug}.svg)`, '');
     out.push('| setting | kind | ms [IQR] | GPU ms | mean steps | max steps | out of steps | RMSE | off > 2/255 | mask vs reference |', '| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |');
     const front = pareto(rows.filter((r) => r.rmse > 0));
     for (const r of rows) {
@@ -231,7 +247,7 @@ export function writeReport(results, dir, name = 'REPORT.md') {
     out.push(
       '## Fixed against relative epsilon (depth range 1:170)',
       '',
-      'Where each errs (looked at on the error maps of fixed 0.0015 and relative 0.0001 × t): a hit test ends rays that pass within its epsilon of a surface, so silhouettes grow a halo as wide as the epsilon. A fixed epsilon puts it around the near sphere (t ≈ 0.7); a relative one around the far floor at the horizon, where ε t is widest and grazing rays are many. Neither costs the other many steps, which is why the two come out within a step of each other.',
+      "The scene's floor checker is box-filtered over each pixel's footprint and its materials are picked by the nearest surface. An earlier run point-sampled the checker: the far floor aliased, so a hit a hundredth of a pixel off flipped a pixel between the two colours, and there the cheapest fixed epsilon (0.0015, 33.2 mean steps) beat the cheapest relative one (0.0001 × t, 33.9); that measured aliasing, not the hit test. (Picking the floor by height, p.y < 0.01, a test that depends on the hit epsilon, was replaced too; alone it changed none of these figures.)",
       '',
       '| hit test | mean steps | max steps | out of steps | RMSE | off > 2/255 |',
       '| --- | --- | --- | --- | --- | --- |',

@@ -37,14 +37,19 @@ const log = (...a) => console.log(`[${((Date.now() - started) / 1000).toFixed(0)
 
 // The two marchers of the seed texts, for every march of the scene (primary and shadow
 // rays): plain sphere tracing, a fixed hit epsilon, the hit at t + d (no slope refinement);
-// normals and AO as in the balanced preset.
+// normals and AO as in the balanced preset. They march the scene as the seed texts write it
+// (SCENE_CLIP 0 on the demos that read it: the floor in the distance, every ray from the
+// eye); the same marchers in raylab's clipped scene are rows of their own.
+const NAIVE_SCENE = { SCENE_CLIP: 0 };
 const BASELINES = {
   'blog (32 steps, hit 0.01)': { steps: 32, eps: 0.01, releps: 0, omega: 1, autoomega: 0, secant: 0, shadow: 32 },
   'chapter (100 steps, hit 0.001)': { steps: 100, eps: 0.001, releps: 0, omega: 1, autoomega: 0, secant: 0, shadow: 100 },
 };
 const PRESETS = ['draft', 'balanced', 'high', 'reference'];
 const SWEEP_DEMOS = ['primitives', 'csg'];
-const DEMOS = quick ? SWEEP_DEMOS : ['primitives', 'csg', 'blend', 'mouse', 'moving', 'walker'];
+// --demos=primitives,csg measures only those (with --only=demos, merged into the last results).
+const demoFilter = (process.argv.find((a) => a.startsWith('--demos=')) ?? '').slice(8).split(',').filter(Boolean);
+const DEMOS = (quick ? SWEEP_DEMOS : ['primitives', 'csg', 'blend', 'mouse', 'moving', 'walker']).filter((d) => demoFilter.length === 0 || demoFilter.includes(d));
 const sweeps = quick
   ? { steps: [24, 48, 96], omega: [1.0, 1.2, 1.4], autoOmega: [1.9] }
   : {
@@ -133,7 +138,7 @@ try {
     // Every setting of this demo: label, kind, quality settings.
     const plan = [];
     for (const preset of PRESETS) plan.push([preset, 'preset', { preset, live: false }]);
-    for (const [label, values] of Object.entries(BASELINES)) plan.push([label, 'baseline', { preset: 'balanced', values }]);
+    for (const [label, values] of Object.entries(BASELINES)) plan.push([label, 'baseline', { preset: 'balanced', values, defines: NAIVE_SCENE }]);
     if (sweep) {
       for (const steps of sweeps.steps ?? []) plan.push([`steps ${steps}`, 'sweep-steps', { preset: 'balanced', values: { steps } }]);
       for (const eps of sweeps.eps ?? []) plan.push([`hit ${eps}`, 'sweep-eps', { preset: 'balanced', values: { eps, releps: 0, steps: 256 } }]);
@@ -143,6 +148,12 @@ try {
       for (const omega of sweeps.omega ?? []) plan.push([`omega ${omega}`, 'sweep-omega', { preset: 'balanced', values: { omega, autoomega: 0 } }]);
       for (const omega of sweeps.autoOmega ?? []) plan.push([`omega auto, at most ${omega}`, 'sweep-omega', { preset: 'balanced', values: { omega, autoomega: 1 } }]);
       plan.push(['balanced, live uniforms', 'uniforms', { preset: 'balanced', live: true }]);
+      // The scene's clip (raymarchOnFloor, the analytic floor, shadow and AO skipped where
+      // nothing can reach) with and without, under the balanced preset and the chapter's loop.
+      plan.push(['balanced, scene not clipped', 'bounds', { preset: 'balanced', live: false, defines: NAIVE_SCENE }]);
+      // Plain sphere tracing there too, for over-relaxation where rays march from the eye.
+      plan.push(['omega 1, scene not clipped', 'bounds', { preset: 'balanced', values: { omega: 1, autoomega: 0 }, defines: NAIVE_SCENE }]);
+      plan.push(["chapter's loop, scene clipped", 'bounds', { preset: 'balanced', values: BASELINES['chapter (100 steps, hit 0.001)'] }]);
       if (slug === 'primitives') {
         plan.push(['balanced, no bounding volumes', 'bounds', { preset: 'balanced', live: false, defines: { PRIMITIVES_BOUNDS: 0 } }]);
         plan.push(['balanced, a bounding sphere per shape', 'bounds', { preset: 'balanced', live: false, defines: { PRIMITIVES_BOUNDS: 1 } }]);
@@ -150,7 +161,7 @@ try {
       // Where a frame's time goes: the same presets with parts of the shading left out.
       // The compiler drops whatever the output does not read, so the raw view (steps,
       // status, t) times the primary march alone and the normals view adds the normal.
-      for (const [name, settings] of [['balanced', { preset: 'balanced' }], ['chapter', { preset: 'balanced', values: BASELINES['chapter (100 steps, hit 0.001)'] }]]) {
+      for (const [name, settings] of [['balanced', { preset: 'balanced' }], ['chapter', { preset: 'balanced', values: BASELINES['chapter (100 steps, hit 0.001)'], defines: NAIVE_SCENE }]]) {
         plan.push([`${name}: primary march`, 'cost', { ...settings, view: 'raw' }]);
         plan.push([`${name}: + normal`, 'cost', { ...settings, view: 'normals' }]);
         plan.push([`${name}: + shading, no shadow, no AO`, 'cost', { ...settings, values: { ...settings.values, shadow: 0, ao: 0 } }]);
@@ -182,6 +193,9 @@ try {
       if (plain && row.kind === 'sweep-omega') row.maskDiffVsPlain = maskDifference(row.mask, plain.mask);
       if (plain && row.label === 'balanced') row.maskDiffVsPlain = maskDifference(row.mask, plain.mask);
     }
+    const plainFromEye = rows.find((r) => r.label === 'omega 1, scene not clipped');
+    const balancedFromEye = rows.find((r) => r.label === 'balanced, scene not clipped');
+    if (plainFromEye && balancedFromEye) balancedFromEye.maskDiffVsPlain = maskDifference(balancedFromEye.mask, plainFromEye.mask);
     results.demos[slug] = rows.map(({ mask, ...rest }) => rest);
     await page.close();
   }
@@ -279,4 +293,4 @@ if (only.length) results.reruns = [...(results.reruns ?? []), { parts: only, dat
 else results.seconds = (Date.now() - started) / 1000;
 fs.writeFileSync(resultsFile, JSON.stringify(results, null, 1) + '\n');
 writeReport(results, here, quick ? 'REPORT-quick.md' : 'REPORT.md');
-log(`done in ${results.seconds.toFixed(0)} s: bench/REPORT.md`);
+log(`done in ${((Date.now() - started) / 1000).toFixed(0)} s: bench/${quick ? 'REPORT-quick.md' : 'REPORT.md'}`);
