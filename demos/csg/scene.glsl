@@ -58,8 +58,7 @@ float sceneSDF(vec3 p) {
 #pragma glslify: calcNormal = require('../../shaders/raymarch/calcNormal.glsl', map = sceneSDF)
 #pragma glslify: raymarchOnFloor = require('../../shaders/raymarch/raymarchOnFloor.glsl', map = shapesSDF)
 #pragma glslify: softShadow = require('../../shaders/raymarch/softShadow.glsl', map = sceneSDF)
-#pragma glslify: shapesShadow = require('../../shaders/raymarch/softShadow.glsl', map = shapesSDF)
-#pragma glslify: intersectBox = require('../../shaders/trace/intersectBox.glsl')
+#pragma glslify: softShadowInBox = require('../../shaders/raymarch/softShadowInBox.glsl', map = shapesSDF)
 #pragma glslify: calcAO = require('../../shaders/raymarch/calcAO.glsl', map = sceneSDF)
 #pragma glslify: lookAt = require('../../shaders/raymarch/lookAt.glsl')
 #pragma glslify: cameraRay = require('../../shaders/raymarch/cameraRay.glsl')
@@ -100,11 +99,8 @@ void main() {
     float shadowEnd = min(12.0, (TOP - p.y) / (SUN.y - PENUMBRA));
 #if SCENE_CLIP
     n = id < 0.5 ? vec3(0.0, 1.0, 0.0) : calcNormal(p, RAYMARCH_NORMAL_EPSILON * hit.x);
-    // Outside the shapes' box grown by PENUMBRA * shadowEnd the shapes are at least that far,
-    // so h / (PENUMBRA * t) >= 1 there: only the span inside it can shade.
-    vec3 face;
-    vec2 span = intersectBox(p, SUN, SHAPES_CENTRE, SHAPES_HALF + PENUMBRA * shadowEnd, face);
-    float shadow = span.y < 0.0 ? 1.0 : shapesShadow(p + n * 0.002, SUN, max(0.02, span.x), min(shadowEnd, span.y), PENUMBRA);
+    // Only the shapes shade, and only where the ray passes within the penumbra's reach of them.
+    float shadow = softShadowInBox(p + n * 0.002, SUN, 0.02, shadowEnd, PENUMBRA, SHAPES_CENTRE, SHAPES_HALF);
     // AO samples reach RAYMARCH_AO_DISTANCE + 0.01 up from the floor; beyond twice that from
     // the box every sample sees the floor alone and the occlusion is exactly 0.
     bool open = id < 0.5 && sdBox(p - SHAPES_CENTRE, SHAPES_HALF) > 2.0 * (float(RAYMARCH_AO_DISTANCE) + 0.01);
