@@ -3,7 +3,9 @@
 // are evaluated only when that box is nearer than the nearest shape so far, which keeps
 // the distance exact and skips far rows. The scene models only what it needs
 // (SCENE_CLIP): rays are marched only where they cross the shapes' box and the floor is
-// hit, lit and shadowed analytically. Static: drawn once, again only on input. Drag to orbit.
+// hit, lit and shadowed analytically. The distance comes with its runner-up (how near any
+// shape but the nearest can be), with which the marcher's relaxed steps stop short of where
+// the nearest shape changes. Static: drawn once, again only on input. Drag to orbit.
 uniform vec2 resolution;
 uniform vec4 mouse;
 
@@ -53,12 +55,18 @@ const vec3 SHAPES_HALF = vec3(3.42, 0.76, 2.40);
 #ifndef PRIMITIVES_BOUNDS
 #define PRIMITIVES_BOUNDS 2
 #endif
-#define SHAPE(id, centre, expr) { vec3 q = p - centre; if ((PRIMITIVES_BOUNDS & 1) == 0 || length(q) - BOUND < best.x) { float d = expr; if (d < best.x) best = vec2(d, float(id)); } }
-#define GROUP(centre, half) if ((PRIMITIVES_BOUNDS & 2) == 0 || sdBox(p - centre, half) < best.x)
+// Beside the nearest, each keeps the runner-up: a lower bound on the distance to every
+// shape but the nearest (the second-smallest distance, or a skipped shape's or row's bound),
+// with which the marcher caps its over-relaxed steps where the nearest shape changes.
+#define SHAPE(id, centre, expr) { vec3 q = p - centre; float bound = (PRIMITIVES_BOUNDS & 1) == 0 ? -1e10 : length(q) - BOUND; if (bound >= best.x) runnerUp = min(runnerUp, bound); else { float d = expr; runnerUp = min(runnerUp, max(best.x, d)); if (d < best.x) best = vec2(d, float(id)); } }
+#define GROUP(centre, half) groupBound = (PRIMITIVES_BOUNDS & 2) == 0 ? -1e10 : sdBox(p - centre, half); if (groupBound >= best.x) runnerUp = min(runnerUp, groupBound); else
 
-// The nearest shape and its id (1 to 11), without the floor. Only meaningful inside the
-// shapes' box, where the first row is always evaluated (best starts unbounded).
-vec2 shapesId(vec3 p, vec2 best) {
+// The nearest shape's distance and id (1 to 11), and the runner-up's distance bound, each
+// against best (the floor's distance and id 0, or unbounded for the shapes alone). Only
+// meaningful inside the shapes' box, where the first row is always evaluated.
+vec3 shapesNearest(vec3 p, vec2 best) {
+  float runnerUp = 1e10;
+  float groupBound;
   GROUP(vec3(0.0, 0.35, -1.90), vec3(3.6, 1.0, 0.75)) {
   SHAPE(1, vec3(-2.85, 0.50, -1.90), sdSphere(q, 0.5));
   SHAPE(2, vec3(-0.95, 0.40, -1.90), sdBox(q, vec3(0.4)));
@@ -76,24 +84,41 @@ vec2 shapesId(vec3 p, vec2 best) {
   SHAPE(10, vec3(0.00, 0.40, 1.90), sdHexPrism(rotateX(1.5707963) * q, vec2(0.4, 0.38)));
   SHAPE(11, vec3(1.90, 0.55, 1.90), sdLink(q, 0.15, 0.28, 0.1));
   }
-  return best;
+  return vec3(best, runnerUp);
+}
+
+vec3 sceneNearest(vec3 p) {
+  return shapesNearest(p, vec2(sdPlane(p, vec3(0.0, 1.0, 0.0), 0.0), 0.0));
 }
 
 vec2 sceneId(vec3 p) {
-  return shapesId(p, vec2(sdPlane(p, vec3(0.0, 1.0, 0.0), 0.0), 0.0));
+  return sceneNearest(p).xy;
 }
 
 float sceneSDF(vec3 p) {
-  return sceneId(p).x;
+  return sceneNearest(p).x;
+}
+
+vec2 sceneRunnerUp(vec3 p) {
+  return sceneNearest(p).xz;
 }
 
 float shapesSDF(vec3 p) {
-  return shapesId(p, vec2(1e10, -1.0)).x;
+  return shapesNearest(p, vec2(1e10, -1.0)).x;
 }
 
-#pragma glslify: raymarch = require('../../shaders/raymarch/raymarch.glsl', map = sceneSDF)
+vec2 shapesRunnerUp(vec3 p) {
+  return shapesNearest(p, vec2(1e10, -1.0)).xz;
+}
+
+// The marcher reads the runner-up (mapRunnerUp) to cap its relaxed steps; 0 to compare.
+#ifndef RAYMARCH_RUNNER_UP
+#define RAYMARCH_RUNNER_UP 1
+#endif
+
+#pragma glslify: raymarch = require('../../shaders/raymarch/raymarch.glsl', map = sceneSDF, mapRunnerUp = sceneRunnerUp)
 #pragma glslify: calcNormal = require('../../shaders/raymarch/calcNormal.glsl', map = sceneSDF)
-#pragma glslify: raymarchOnFloor = require('../../shaders/raymarch/raymarchOnFloor.glsl', map = shapesSDF)
+#pragma glslify: raymarchOnFloor = require('../../shaders/raymarch/raymarchOnFloor.glsl', map = shapesSDF, mapRunnerUp = shapesRunnerUp)
 #pragma glslify: softShadow = require('../../shaders/raymarch/softShadow.glsl', map = sceneSDF)
 #pragma glslify: softShadowInBox = require('../../shaders/raymarch/softShadowInBox.glsl', map = shapesSDF)
 #pragma glslify: calcAOInBox = require('../../shaders/raymarch/calcAOInBox.glsl', map = sceneSDF)

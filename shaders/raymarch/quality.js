@@ -12,7 +12,7 @@ export const raymarchQuality = {
     { name: 'steps', label: 'max steps', define: 'RAYMARCH_STEPS', bound: 'RAYMARCH_MAX_STEPS', uniform: 'raymarchSteps', type: 'int', min: 4, max: 2048 },
     { name: 'eps', label: 'hit epsilon', define: 'RAYMARCH_HIT_EPSILON', uniform: 'raymarchHitEpsilon', type: 'float', min: 1e-7, max: 0.1 },
     { name: 'releps', label: 'epsilon × t (pixel cone)', define: 'RAYMARCH_RELATIVE_EPSILON', type: 'bool' },
-    { name: 'omega', label: 'over-relaxation ω (the most, when automatic)', define: 'RAYMARCH_OMEGA', uniform: 'raymarchOmega', type: 'float', min: 1, max: 1.95 },
+    { name: 'omega', label: 'over-relaxation ω (the most, when automatic without a runner-up)', define: 'RAYMARCH_OMEGA', uniform: 'raymarchOmega', type: 'float', min: 1, max: 1.95 },
     { name: 'autoomega', label: 'automatic ω (from the slope)', define: 'RAYMARCH_AUTO_OMEGA', type: 'bool' },
     { name: 'secant', label: 'hit refined along the slope', define: 'RAYMARCH_HIT_SECANT', type: 'bool' },
     { name: 'maxdist', label: 'max distance', define: 'RAYMARCH_MAX_DIST', uniform: 'raymarchMaxDist', type: 'float', min: 1, max: 10000 },

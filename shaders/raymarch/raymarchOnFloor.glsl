@@ -1,5 +1,5 @@
 /*
-description: Sphere tracing of shapes that stand on a floor plane y = floorY, all inside one axis-aligned box: the ray is marched (raymarchSpan) only over the span where it crosses the box in front of the floor, and where it finds no shape there it hits the floor analytically. Rays that miss the box take no steps; the shapes' distance never includes the floor, so rays grazing the floor are not slowed by it. The shapes, without the floor, are bound at require time: #pragma glslify: raymarchOnFloor = require('../raymarch/raymarchOnFloor.glsl', map = shapesSDF)
+description: Sphere tracing of shapes that stand on a floor plane y = floorY, all inside one axis-aligned box: the ray is marched (raymarchSpan) only over the span where it crosses the box in front of the floor, and where it finds no shape there it hits the floor analytically. Rays that miss the box take no steps; the shapes' distance never includes the floor, so rays grazing the floor are not slowed by it. The shapes, without the floor, are bound at require time: #pragma glslify: raymarchOnFloor = require('../raymarch/raymarchOnFloor.glsl', map = shapesSDF) (and mapRunnerUp = shapesRunnerUp with RAYMARCH_RUNNER_UP, see raymarchSpan)
 use: vec4 raymarchOnFloor(vec3 ro, vec3 rd, float floorY, vec3 boxCentre, vec3 boxHalf)
 options: RAYMARCH_MAX_DIST (100.0), RAYMARCH_MIN_DIST (0.0); and raymarchSpan's step knobs
 exact: inside the box as raymarchSpan; the floor hit is the ray-plane intersection (exact up to rounding, where a marched floor stops an epsilon short); needs every shape inside the box (map is never read outside it) and map a distance bound inside it
@@ -14,7 +14,7 @@ source: Hart, "Sphere tracing" (1996); bounding the march by the scene's box and
 #define RAYMARCH_MIN_DIST 0.0
 #endif
 
-#pragma glslify: raymarchSpan = require('./raymarchSpan.glsl', map = map)
+#pragma glslify: raymarchSpan = require('./raymarchSpan.glsl', map = map, mapRunnerUp = mapRunnerUp)
 #pragma glslify: intersectBox = require('../trace/intersectBox.glsl')
 
 vec4 raymarchOnFloor(vec3 ro, vec3 rd, float floorY, vec3 boxCentre, vec3 boxHalf) {

@@ -1,8 +1,8 @@
 /*
-description: Sphere tracing along a ray between two distances: starts at tmin and steps by the scene distance until it falls under the hit epsilon, passes tmax or runs out of steps (raymarch.glsl calls it from RAYMARCH_MIN_DIST to RAYMARCH_MAX_DIST; raymarchOnFloor.glsl with the span where a ray crosses a scene's bounding box); optionally over-relaxed: enhanced sphere tracing with a fixed omega (steps of omega * d; when two consecutive unbounding spheres leave a gap wider than the hit epsilon, the step is undone to where a plain step would have landed and the rest of the ray is marched plainly), or with omega chosen per step from the distance's slope along the ray (RAYMARCH_AUTO_OMEGA: the longest step the overlap test would accept were the distance linear, at most RAYMARCH_OMEGA; a failed step is undone the same way and the march goes on relaxed). Either way a failed sample is kept: once an accepted sample's sphere reaches its sphere, the march resumes from it without sampling it again; and a relaxed step stops at tmax. The scene is bound at require time: #pragma glslify: raymarchSpan = require('../raymarch/raymarchSpan.glsl', map = sceneSDF), with float sceneSDF(vec3 p) declared before the pragma. Each knob is a macro: a literal (a preset; the compiler folds it) or the name of a uniform the page declares (a live knob)
+description: Sphere tracing along a ray between two distances: starts at tmin and steps by the scene distance until it falls under the hit epsilon, passes tmax or runs out of steps (raymarch.glsl calls it from RAYMARCH_MIN_DIST to RAYMARCH_MAX_DIST; raymarchOnFloor.glsl with the span where a ray crosses a scene's bounding box); optionally over-relaxed: enhanced sphere tracing with a fixed omega (steps of omega * d; when two consecutive unbounding spheres leave a gap wider than the hit epsilon, the step is undone to where a plain step would have landed and the rest of the ray is marched plainly), or with omega chosen per step from the distance's slope along the ray (RAYMARCH_AUTO_OMEGA: the longest step the overlap test would accept were the distance linear, at most RAYMARCH_OMEGA; a failed step is undone the same way and the march goes on relaxed). Either way a failed sample is kept: once an accepted sample's sphere reaches its sphere, the march resumes from it without sampling it again; and a relaxed step stops at tmax. A scene made of separate shapes can also give the runner-up, a lower bound on the distance to every shape but the nearest (RAYMARCH_RUNNER_UP): relaxed steps then stop where another shape could close the gap between two spheres, which is where the slope's step fails (the nearest shape changes), and with automatic omega that bound replaces RAYMARCH_OMEGA's. The scene is bound at require time: #pragma glslify: raymarchSpan = require('../raymarch/raymarchSpan.glsl', map = sceneSDF), with float sceneSDF(vec3 p) declared before the pragma; with the runner-up, also mapRunnerUp = sceneRunnerUp, vec2 sceneRunnerUp(vec3 p) returning (distance, runner-up). Each knob is a macro: a literal (a preset; the compiler folds it) or the name of a uniform the page declares (a live knob)
 use: vec4 raymarchSpan(vec3 ro, vec3 rd, float tmin, float tmax)
-options: RAYMARCH_MAX_STEPS (128, the compile-time bound of the loop), RAYMARCH_STEPS (RAYMARCH_MAX_STEPS, the steps actually allowed, at most the bound), RAYMARCH_HIT_EPSILON (0.001), RAYMARCH_RELATIVE_EPSILON (0; 1: the hit test is |d| < RAYMARCH_HIT_EPSILON * t, a cone whose width is the pixel's when the epsilon is the pixel's angular size), RAYMARCH_OMEGA (1.0, over-relaxation; with RAYMARCH_AUTO_OMEGA its upper bound), RAYMARCH_AUTO_OMEGA (0; 1: omega per step from the slope of the distance along the ray, which saves more steps than any fixed omega on our scenes, bench/REPORT.md), RAYMARCH_HIT_SECANT (0: a hit is returned at t + d; 1: at t + d / s, s the rate at which the last step closed in on the surface, clamped to [0.25, 1], which puts a hit on a plane on the plane whatever the angle)
-exact: needs map to be a distance bound (a larger value can step through thin shapes); with omega > 1 a failed over-relaxed step is undone (the march resumes where a plain step would have landed), so no surface is skipped that plain sphere tracing finds, except one inside a gap narrower than the hit epsilon between two unbounding spheres the march joins (consecutive samples, or a sample and a kept failed one): the overlap test accepts such a gap (a step of exactly the longest length it accepts on a linear distance then passes despite rounding), so a part of a surface thinner than the epsilon along the ray can be stepped over where plain sphere tracing would stop on it; a near miss, where the ray passes within the epsilon of a surface without meeting it, counts as a hit for plain sphere tracing when a sample lands there and can be stepped over by relaxed steps (no surface is there: this is where hit masks differ); every sample counts as a step, undone ones too (test/browser/numerics-raymarch.test.js: thin plates)
+options: RAYMARCH_MAX_STEPS (128, the compile-time bound of the loop), RAYMARCH_STEPS (RAYMARCH_MAX_STEPS, the steps actually allowed, at most the bound), RAYMARCH_HIT_EPSILON (0.001), RAYMARCH_RELATIVE_EPSILON (0; 1: the hit test is |d| < RAYMARCH_HIT_EPSILON * t, a cone whose width is the pixel's when the epsilon is the pixel's angular size), RAYMARCH_OMEGA (1.0, over-relaxation; with RAYMARCH_AUTO_OMEGA its upper bound), RAYMARCH_AUTO_OMEGA (0; 1: omega per step from the slope of the distance along the ray, which saves more steps than any fixed omega on our scenes, bench/REPORT.md), RAYMARCH_HIT_SECANT (0: a hit is returned at t + d; 1: at t + d / s, s the rate at which the last step closed in on the surface, clamped to [0.25, 1], which puts a hit on a plane on the plane whatever the angle), RAYMARCH_RUNNER_UP (0; 1: samples come from mapRunnerUp, vec2(distance, runner-up), and a relaxed step is at most (d + runner-up) / 2, at least a plain step: every other surface is then still at least as far as the step left to it, so the overlap test cannot fail on one; with automatic omega the step is then bounded by that cap and the slope's limit (m at most 0.9) instead of RAYMARCH_OMEGA. The cap is the worst case, another shape coming straight at the ray: it pays where the nearest shape changes often along rays (separate shapes: primitives, bench/REPORT.md) and costs where a ray runs between two surfaces it approaches neither of, whose cap is then about a plain step (thin plates: 20.1 steps a ray against 19.2 without it))
+exact: needs map to be a distance bound (a larger value can step through thin shapes); with omega > 1 a failed over-relaxed step is undone (the march resumes where a plain step would have landed), so no surface is skipped that plain sphere tracing finds, except one inside a gap narrower than the hit epsilon between two unbounding spheres the march joins (consecutive samples, or a sample and a kept failed one): the overlap test accepts such a gap (a step of exactly the longest length it accepts on a linear distance then passes despite rounding), so a part of a surface thinner than the epsilon along the ray can be stepped over where plain sphere tracing would stop on it; a near miss, where the ray passes within the epsilon of a surface without meeting it, counts as a hit for plain sphere tracing when a sample lands there and can be stepped over by relaxed steps (no surface is there: this is where hit masks differ); every sample counts as a step, undone ones too (test/browser/numerics-raymarch.test.js: thin plates). The runner-up only shortens relaxed steps, so it skips nothing plain sphere tracing finds either, even where it is wrong; a runner-up above the true one costs failed steps, not surfaces
 returns: vec4(t, steps taken, status, last distance); status 1 hit (t then includes the last distance, a free step toward the surface, or with RAYMARCH_HIT_SECANT up to four times it), 0 a miss (a plain step from the last sample passes tmax; t is where it lands), -1 ran out of steps
 range: |rd| = 1; ro finite; 0 <= tmin <= tmax. In world coordinates float32 cannot resolve a hit finer than about 1.2e-7 |p|, so the hit test never asks for less (a floor at one ulp of |p|); still, once |ro| is beyond ~1000 t, rays run out of steps or land off by that ulp (test/NUMERICS.md: 1.8% of rays out of steps at |ro| = 1e4, t ~ 7.5, with the floor 0% at 1e5): march far scenes in camera-relative coordinates (positions minus the eye, subtracted in float64 on the CPU). Rays along a floor at height h below the eye need RAYMARCH_MAX_STEPS >= tmax / h
 source: Hart, "Sphere tracing", The Visual Computer 12 (1996); Keinert et al., "Enhanced Sphere Tracing", STAG 2014 (fixed omega and its fallback); Bán and Valasek, "Automatic Step Size Relaxation in Sphere Tracing", Eurographics 2023 short papers (omega from consecutive distances; our own formulation)
@@ -28,6 +28,9 @@ source: Hart, "Sphere tracing", The Visual Computer 12 (1996); Keinert et al., "
 #endif
 #ifndef RAYMARCH_AUTO_OMEGA
 #define RAYMARCH_AUTO_OMEGA 0
+#endif
+#ifndef RAYMARCH_RUNNER_UP
+#define RAYMARCH_RUNNER_UP 0
 #endif
 
 // The hit test's threshold at t: RAYMARCH_HIT_EPSILON (times t when relative), never under
@@ -55,10 +58,18 @@ vec4 raymarchSpan(vec3 ro, vec3 rd, float tmin, float tmax) {
   // sampling it again.
   float pendingT = -1.0;
   float pendingD = 0.0;
+  float pendingRunnerUp = 0.0;
   int steps = int(RAYMARCH_STEPS);
   for (int i = 0; i < RAYMARCH_MAX_STEPS; i++) {
     if (i >= steps) break;
+#if RAYMARCH_RUNNER_UP
+    vec2 nearest = mapRunnerUp(ro + rd * t);
+    d = nearest.x;
+    float runnerUp = nearest.y;
+#endif
+#if !RAYMARCH_RUNNER_UP
     d = map(ro + rd * t);
+#endif
     float radius = abs(d);
     float threshold = raymarchSpanThreshold(ro + rd * t, t);
     // Over-relaxation failed: the sphere at t and the one before it leave a gap wider than
@@ -81,12 +92,18 @@ vec4 raymarchSpan(vec3 ro, vec3 rd, float tmin, float tmax) {
     stepLength = bridged ? pendingT - t : stepLength;
     t = bridged ? pendingT : t;
     d = bridged ? pendingD : d;
+#if RAYMARCH_RUNNER_UP
+    runnerUp = bridged ? pendingRunnerUp : runnerUp;
+#endif
     radius = abs(d);
     threshold = bridged ? raymarchSpanThreshold(ro + rd * t, t) : threshold;
     // Keep the nearer failed sample outside every shape (ahead of the last accepted one);
     // drop one the march has reached.
     bool keep = !bridged && (failed ? pendingT > t - stepLength && (pendingT < t || d <= 0.0) : pendingT > t);
     pendingD = keep ? pendingD : d;
+#if RAYMARCH_RUNNER_UP
+    pendingRunnerUp = keep ? pendingRunnerUp : runnerUp;
+#endif
     pendingT = keep ? pendingT : (failed && d > 0.0 ? t : -1.0);
     // A hit: one more step of d comes closer to the surface for free (d is a bound), so
     // shading starts nearer to it than the epsilon alone would put it.
@@ -111,11 +128,22 @@ vec4 raymarchSpan(vec3 ro, vec3 rd, float tmin, float tmax) {
     // longest step the overlap test accepts. Take it (the epsilon's slack absorbs rounding),
     // at least a plain step and at most RAYMARCH_OMEGA times one; m is capped at 0.9. After
     // a failure (stepLength 0) the step is plain. One division per step.
+    // With a runner-up (below), its cap bounds the step instead of omega: omega stands in for
+    // the shapes the distance does not show yet, which the runner-up bounds.
+    float most = RAYMARCH_RUNNER_UP == 1 ? 20.0 : omega;
     float span = stepLength - d + previousD; // stepLength * (1 - m)
-    float next = stepLength > 0.0 ? d * clamp(2.0 * stepLength / max(span, 0.1 * stepLength), 1.0, omega) : d;
+    float next = stepLength > 0.0 ? d * clamp(2.0 * stepLength / max(span, 0.1 * stepLength), 1.0, most) : d;
 #else
     relaxed = relaxed && !failed; // Keinert et al.: plain sphere tracing for the rest of the ray
     float next = relaxed ? d * omega : d;
+#endif
+#if RAYMARCH_RUNNER_UP
+    // Every surface but the nearest shape's lies at least runnerUp away, so at least
+    // runnerUp - s away after a step of s (a distance bound changes by at most s): the
+    // overlap test cannot fail on them while s <= (d + runnerUp) / 2. Where the nearest
+    // shape changes along the ray (the distance's slope turns, and the slope's step fails),
+    // that is the longer step's limit. At least a plain step.
+    next = min(next, max(d, 0.5 * (d + runnerUp)));
 #endif
     // Out of a shape (d < 0) by a plain step: over-relaxed, the step back overshoots the
     // surface, and a sample landing inside again is accepted when the spheres just touch (a

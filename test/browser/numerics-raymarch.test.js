@@ -518,7 +518,15 @@ float sceneSDF(vec3 p) {
   for (int k = 0; k < 6; k++) d = min(d, sdBox(p - vec3(0.0, 0.12 * float(k), 0.0), ${vec3(PLATES[0].h)}));
   return d;
 }
-#pragma glslify: raymarch = require('../shaders/raymarch/raymarch.glsl', map = sceneSDF)
+vec2 sceneRunnerUp(vec3 p) {
+  vec2 d = vec2(1e10);
+  for (int k = 0; k < 6; k++) {
+    float dk = sdBox(p - vec3(0.0, 0.12 * float(k), 0.0), ${vec3(PLATES[0].h)});
+    d = vec2(min(d.x, dk), min(d.y, max(d.x, dk)));
+  }
+  return d;
+}
+#pragma glslify: raymarch = require('../shaders/raymarch/raymarch.glsl', map = sceneSDF, mapRunnerUp = sceneRunnerUp)
 vec4 kernel(vec4 a, vec4 b, int index) { return raymarch(a.xyz, b.xyz); }`;
   const random = mulberry32(77);
   const eyes = [];
@@ -567,16 +575,18 @@ vec4 kernel(vec4 a, vec4 b, int index) { return raymarch(a.xyz, b.xyz); }`;
     return { wrong, stalled, meanSteps: steps / refs.length, hits: refs.filter((r) => r.hit).length };
   };
 
-  it('plain, fixed and automatic omega find the nearest plate on every ray; automatic omega in under 0.85 of the plain steps', async () => {
+  it('plain, fixed and automatic omega, with the runner-up or not, find the nearest plate on every ray; automatic omega in under 0.85 of the plain steps', async () => {
     const plain = await march({});
     const fixed = await march({ RAYMARCH_OMEGA: '1.6' });
     const auto = await march({ RAYMARCH_OMEGA: '1.9', RAYMARCH_AUTO_OMEGA: 1 });
     const wide = await march({ RAYMARCH_OMEGA: '4.0', RAYMARCH_AUTO_OMEGA: 1 });
-    const all = [plain, fixed, auto, wide];
-    console.log(`thin plates, ${refs.length} rays (${plain.hits} hits); plain, omega 1.6, automatic (at most 1.9), automatic at most 4: wrong ${all.map((r) => r.wrong).join(', ')}; out of steps ${all.map((r) => r.stalled).join(', ')}; mean steps ${all.map((r) => r.meanSteps.toFixed(2)).join(', ')}`);
+    const runnerUp = await march({ RAYMARCH_OMEGA: '1.9', RAYMARCH_AUTO_OMEGA: 1, RAYMARCH_RUNNER_UP: 1 });
+    const fixedRunnerUp = await march({ RAYMARCH_OMEGA: '1.6', RAYMARCH_RUNNER_UP: 1 });
+    const all = [plain, fixed, auto, wide, runnerUp, fixedRunnerUp];
+    console.log(`thin plates, ${refs.length} rays (${plain.hits} hits); plain, omega 1.6, automatic (at most 1.9), automatic at most 4, automatic with the runner-up, 1.6 with the runner-up: wrong ${all.map((r) => r.wrong).join(', ')}; out of steps ${all.map((r) => r.stalled).join(', ')}; mean steps ${all.map((r) => r.meanSteps.toFixed(2)).join(', ')}`);
     expect(plain.hits).toBeGreaterThan(2000);
     expect(refs.length - plain.hits).toBeGreaterThan(500);
-    expect(all.map((r) => r.wrong)).toEqual([0, 0, 0, 0]);
+    expect(all.map((r) => r.wrong)).toEqual([0, 0, 0, 0, 0, 0]);
     expect(Math.max(...all.map((r) => r.stalled))).toBeLessThan(0.002 * refs.length);
     expect(auto.meanSteps).toBeLessThan(0.85 * plain.meanSteps);
   });
@@ -645,6 +655,60 @@ vec4 kernel(vec4 a, vec4 b, int index) { return raymarch(a.xyz, b.xyz); }`;
     expect(plain.status).toBe(1);
     expect(fixed.status).toBe(1);
     expect(Math.abs(fixed.t - 1.0005)).toBeLessThan(1e-5);
+  });
+});
+
+describe('over-relaxation with a runner-up', () => {
+  // Shapes the ray passes along +x from the origin, each a distance bound |x - c| * 0.8 + h
+  // (the ray's closest approach h at x = c), and a wall at x = 20, d = 20 - x: where the
+  // nearest shape changes the distance's slope turns from rising to falling, and a step the
+  // slope sized fails. With the runner-up (the second-smallest distance) the relaxed step
+  // stops where the next shape could close the gap. Against float64: the wall at 20 (no
+  // passing shape comes nearer than h).
+  const PASSED = [[3, 0.6], [7, 0.9], [11, 0.5], [15, 0.8]];
+  const glsl = `
+const vec2 PASSED[${PASSED.length}] = vec2[${PASSED.length}](${PASSED.map(([c, h]) => `vec2(${lit(c)}, ${lit(h)})`).join(', ')});
+vec2 nearestTwo(vec3 p) {
+  float d = 20.0 - p.x; // the wall
+  float runnerUp = 1e10;
+  for (int k = 0; k < ${PASSED.length}; k++) {
+    float dk = abs(p.x - PASSED[k].x) * 0.8 + PASSED[k].y;
+    runnerUp = min(runnerUp, max(d, dk));
+    d = min(d, dk);
+  }
+  return vec2(d, runnerUp);
+}
+float sceneSDF(vec3 p) { return nearestTwo(p).x; }
+#pragma glslify: raymarch = require('../shaders/raymarch/raymarch.glsl', map = sceneSDF, mapRunnerUp = nearestTwo)
+vec4 kernel(vec4 a, vec4 b, int index) { return raymarch(a.xyz, b.xyz); }`;
+  const march = async (defines) => {
+    const out = await runChecked(page, { glsl, defines: { RAYMARCH_HIT_EPSILON: '1e-3', ...defines }, count: 1, inputs: [pack([[0, 0, 0]]), pack([[1, 0, 0]])] });
+    return { t: out[0], steps: out[1], status: out[2] };
+  };
+
+  it('hits the wall as plain sphere tracing does; the runner-up saves steps that fail at automatic omega up to 4', async () => {
+    // At most 4, steps sized by the rising slope past each shape fail on the next one, and
+    // the march takes as many steps as plain sphere tracing. The runner-up's cap is the worst
+    // case (the next shape coming straight at the ray); these come at 0.8, so a cap of 1.9
+    // happens to do better still (printed, not judged; on primitives' rays it does not,
+    // bench/REPORT.md).
+    const plain = await march({});
+    const runs = {
+      'automatic, at most 1.9': await march({ RAYMARCH_OMEGA: '1.9', RAYMARCH_AUTO_OMEGA: 1 }),
+      'automatic, at most 4': await march({ RAYMARCH_OMEGA: '4.0', RAYMARCH_AUTO_OMEGA: 1 }),
+      'automatic with the runner-up': await march({ RAYMARCH_OMEGA: '4.0', RAYMARCH_AUTO_OMEGA: 1, RAYMARCH_RUNNER_UP: 1 }),
+      'fixed 1.6 with the runner-up': await march({ RAYMARCH_OMEGA: '1.6', RAYMARCH_RUNNER_UP: 1 }),
+      'fixed 1.9 with the runner-up': await march({ RAYMARCH_OMEGA: '1.9', RAYMARCH_RUNNER_UP: 1 }),
+    };
+    console.log(`passed shapes and a wall: plain ${plain.steps} steps; ${Object.entries(runs).map(([k, r]) => `${k}: ${r.status} at ${r.t} in ${r.steps}`).join('; ')}`);
+    expect(plain.status).toBe(1);
+    expect(Math.abs(plain.t - 20)).toBeLessThan(2e-3);
+    for (const r of Object.values(runs)) {
+      expect(r.status).toBe(1);
+      expect(Math.abs(r.t - 20)).toBeLessThan(2e-3);
+    }
+    for (const k of ['automatic with the runner-up', 'fixed 1.6 with the runner-up', 'fixed 1.9 with the runner-up']) expect(runs[k].steps, k).toBeLessThan(plain.steps);
+    expect(runs['automatic with the runner-up'].steps).toBeLessThan(runs['automatic, at most 4'].steps);
   });
 });
 
