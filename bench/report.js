@@ -14,9 +14,9 @@ export function pareto(rows) {
 }
 
 function plot(slug, rows) {
-  const W = 560;
+  const W = 700;
   const H = 340;
-  const m = { l: 64, r: 16, t: 28, b: 44 };
+  const m = { l: 64, r: 156, t: 28, b: 44 }; // the legend right of the plot, clear of its points
   const pts = rows.filter((r) => r.rmse > 0);
   const xs = pts.map((r) => Math.log10(r.ms));
   const ys = pts.map((r) => Math.log10(r.rmse));
@@ -32,7 +32,7 @@ function plot(slug, rows) {
     `<text x="${m.l}" y="16" font-size="13" font-weight="bold">${slug}: error against time (log-log)</text>`,
     `<line x1="${m.l}" y1="${H - m.b}" x2="${W - m.r}" y2="${H - m.b}" stroke="black"/>`,
     `<line x1="${m.l}" y1="${m.t}" x2="${m.l}" y2="${H - m.b}" stroke="black"/>`,
-    `<text x="${(W + m.l) / 2}" y="${H - 8}" text-anchor="middle">ms per frame</text>`,
+    `<text x="${(W - m.r + m.l) / 2}" y="${H - 8}" text-anchor="middle">ms per frame</text>`,
     `<text x="14" y="${(H - m.b + m.t) / 2}" text-anchor="middle" transform="rotate(-90 14 ${(H - m.b + m.t) / 2})">RMSE vs reference (linear RGB)</text>`,
   ];
   for (let e = Math.ceil(x0 * 4) / 4; e <= x1; e += 0.25) {
@@ -49,10 +49,10 @@ function plot(slug, rows) {
   let ly = m.t + 4;
   for (const [kind, c] of Object.entries(colour)) {
     if (!pts.some((r) => r.kind === kind)) continue;
-    out.push(`<circle cx="${W - 130}" cy="${ly}" r="4" fill="${c}"/><text x="${W - 122}" y="${ly + 4}">${kind}</text>`);
+    out.push(`<circle cx="${W - 140}" cy="${ly}" r="4" fill="${c}"/><text x="${W - 132}" y="${ly + 4}">${kind}</text>`);
     ly += 14;
   }
-  out.push(`<text x="${W - 130}" y="${ly + 6}">ringed: Pareto points</text>`, '</svg>');
+  out.push(`<text x="${W - 140}" y="${ly + 6}">ringed: Pareto points</text>`, '</svg>');
   return out.join('\n');
 }
 
