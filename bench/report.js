@@ -129,7 +129,9 @@ function findings(results) {
     if (fastest) lines.push(`  The fastest setting measured at an error no worse than the chapter's: ${fastest.label} (${fastest.kind}), ${spread(fastest)}, RMSE ${exp(fastest.rmse)}: chapter over it ${ratio(chapter, fastest).text}.`);
     const plain = rows.find((r) => r.label === 'omega 1');
     if (plain) {
-      const relaxedRows = rows.filter((r) => r.kind === 'sweep-omega' && r !== plain);
+      // Rows without the scene's runner-up show what it adds; they are not candidates.
+      const withoutRunnerUp = rows.filter((r) => r.kind === 'sweep-omega' && r.settings.defines?.RAYMARCH_RUNNER_UP === 0);
+      const relaxedRows = rows.filter((r) => r.kind === 'sweep-omega' && r !== plain && !withoutRunnerUp.includes(r));
       const best = [balanced, ...relaxedRows].sort((a, b) => a.meanSteps - b.meanSteps)[0];
       const bestFixed = relaxedRows.filter((r) => !r.settings.values.autoomega).sort((a, b) => a.meanSteps - b.meanSteps)[0];
       const describe = (r) => `${r.meanSteps.toFixed(2)} mean steps, ${pct(1 - r.meanSteps / plain.meanSteps, 1)} fewer, masks differ on ${pct(r.maskDiffVsPlain, 3)}, ${spread(r)}`;
@@ -137,10 +139,10 @@ function findings(results) {
       lines.push(
         `- **${slug}, enhanced sphere tracing against plain** (the scene as the demo draws it, clipped to the shapes' box; everything else as in balanced; plain, ω 1: ${fmt(plain.meanSteps, 2)} mean steps per pixel, ${spread(plain)}; every sample counted, undone ones too): the best, ${best === balanced ? "the balanced preset's automatic ω" : best.label}: ${describe(best)}${best === balanced ? '' : `; the balanced preset's: ${describe(balanced)}`}; the best fixed ω, ${bestFixed.label}: ${describe(bestFixed)}. The claim "at least 20% fewer steps, masks within 0.1%" ${verdict(saving >= 0.2 && best.maskDiffVsPlain <= 0.001)}.`,
       );
-      const noRunnerUp = rows.find((r) => r.label === 'omega auto, without the runner-up');
+      const noRunnerUp = withoutRunnerUp.sort((a, b) => a.meanSteps - b.meanSteps)[0];
       if (noRunnerUp)
         lines.push(
-          `  ${slug} gives the marcher a runner-up, a bound on the distance to every shape but the nearest, which caps a relaxed step where the nearest shape changes (there, with the distance alone, the slope's step fails), and with it ω bounds no automatic step. Without it (balanced on the scene's distance alone, its automatic ω then at most the preset's ω): ${describe(noRunnerUp)}; with it, balanced takes ${ratio(balanced, noRunnerUp).text} the time.`,
+          `  ${slug} gives the marcher a runner-up, a bound on the distance to every shape but the nearest, which caps a relaxed step where the nearest shape changes (there, with the distance alone, the slope's step fails), and with it ω bounds no automatic step. Without it, on the scene's distance alone, the best automatic ω (${noRunnerUp.label.replace(', without the runner-up', '')}): ${describe(noRunnerUp)}; with it, balanced takes ${ratio(balanced, noRunnerUp).text} the time.`,
         );
       const plainFromEye = rows.find((r) => r.label === 'omega 1, scene not clipped');
       const fromEye = rows.find((r) => r.label === 'balanced, scene not clipped');

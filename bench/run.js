@@ -146,10 +146,11 @@ try {
       // Over-relaxation, everything else as in balanced: fixed omega (1 is plain sphere
       // tracing) and the automatic one.
       for (const omega of sweeps.omega ?? []) plan.push([`omega ${omega}`, 'sweep-omega', { preset: 'balanced', values: { omega, autoomega: 0 } }]);
-      for (const omega of sweeps.autoOmega ?? []) plan.push([`omega auto, at most ${omega}`, 'sweep-omega', { preset: 'balanced', values: { omega, autoomega: 1 } }]);
-      // primitives gives the marcher its runner-up (the distance to every shape but the
-      // nearest); balanced without it, on the scene's distance alone.
-      if (slug === 'primitives') plan.push(['omega auto, without the runner-up', 'sweep-omega', { preset: 'balanced', values: { autoomega: 1 }, defines: { RAYMARCH_RUNNER_UP: 0 } }]);
+      // primitives gives the marcher its runner-up (a bound on the distance to every shape but
+      // the nearest), with which omega bounds no automatic step: there the automatic rows
+      // march on the scene's distance alone, to show what the runner-up adds.
+      const runnerUp = slug === 'primitives';
+      for (const omega of sweeps.autoOmega ?? []) plan.push([`omega auto, at most ${omega}${runnerUp ? ', without the runner-up' : ''}`, 'sweep-omega', { preset: 'balanced', values: { omega, autoomega: 1 }, defines: runnerUp ? { RAYMARCH_RUNNER_UP: 0 } : {} }]);
       plan.push(['balanced, live uniforms', 'uniforms', { preset: 'balanced', live: true }]);
       // The scene's clip (raymarchOnFloor, the analytic floor, shadow and AO skipped where
       // nothing can reach) with and without, under the balanced preset and the chapter's loop.

@@ -686,7 +686,7 @@ vec4 kernel(vec4 a, vec4 b, int index) { return raymarch(a.xyz, b.xyz); }`;
     return { t: out[0], steps: out[1], status: out[2] };
   };
 
-  it('hits the wall as plain sphere tracing does; the runner-up saves steps that fail at automatic omega up to 4', async () => {
+  it('hits the wall where float64 puts it; the runner-up saves the steps that fail without it at automatic omega up to 4 and fixed omega', async () => {
     // At most 4, steps sized by the rising slope past each shape fail on the next one, and
     // the march takes as many steps as plain sphere tracing. The runner-up's cap is the worst
     // case (the next shape coming straight at the ray); these come at 0.8, so a cap of 1.9
@@ -697,7 +697,9 @@ vec4 kernel(vec4 a, vec4 b, int index) { return raymarch(a.xyz, b.xyz); }`;
       'automatic, at most 1.9': await march({ RAYMARCH_OMEGA: '1.9', RAYMARCH_AUTO_OMEGA: 1 }),
       'automatic, at most 4': await march({ RAYMARCH_OMEGA: '4.0', RAYMARCH_AUTO_OMEGA: 1 }),
       'automatic with the runner-up': await march({ RAYMARCH_OMEGA: '4.0', RAYMARCH_AUTO_OMEGA: 1, RAYMARCH_RUNNER_UP: 1 }),
+      'fixed 1.6': await march({ RAYMARCH_OMEGA: '1.6' }),
       'fixed 1.6 with the runner-up': await march({ RAYMARCH_OMEGA: '1.6', RAYMARCH_RUNNER_UP: 1 }),
+      'fixed 1.9': await march({ RAYMARCH_OMEGA: '1.9' }),
       'fixed 1.9 with the runner-up': await march({ RAYMARCH_OMEGA: '1.9', RAYMARCH_RUNNER_UP: 1 }),
     };
     console.log(`passed shapes and a wall: plain ${plain.steps} steps; ${Object.entries(runs).map(([k, r]) => `${k}: ${r.status} at ${r.t} in ${r.steps}`).join('; ')}`);
@@ -707,8 +709,42 @@ vec4 kernel(vec4 a, vec4 b, int index) { return raymarch(a.xyz, b.xyz); }`;
       expect(r.status).toBe(1);
       expect(Math.abs(r.t - 20)).toBeLessThan(2e-3);
     }
-    for (const k of ['automatic with the runner-up', 'fixed 1.6 with the runner-up', 'fixed 1.9 with the runner-up']) expect(runs[k].steps, k).toBeLessThan(plain.steps);
-    expect(runs['automatic with the runner-up'].steps).toBeLessThan(runs['automatic, at most 4'].steps);
+    for (const [withIt, without] of [['automatic with the runner-up', 'automatic, at most 4'], ['fixed 1.6 with the runner-up', 'fixed 1.6'], ['fixed 1.9 with the runner-up', 'fixed 1.9']]) {
+      expect(runs[withIt].steps, withIt).toBeLessThan(runs[without].steps);
+      expect(runs[withIt].steps, withIt).toBeLessThan(plain.steps);
+    }
+  });
+});
+
+describe('over-relaxation with a runner-up: the nearest shape concave', () => {
+  // A torus (R 0.42, r 0.05) in the xz-plane, alone (runner-up 1e10); the ray runs along +x
+  // through its hole from x = -0.36, where the distance rises towards the centre and falls
+  // again to the far ring, which the ray enters at x = R - r = 0.37. A step sized by the
+  // rising slope there reaches past the ring: only the overlap test stops it, with omega 1
+  // (relaxation off) as well as above.
+  const glsl = `
+#pragma glslify: sdTorus = require('../shaders/sdf/sdTorus.glsl')
+float sceneSDF(vec3 p) { return sdTorus(p, vec2(0.42, 0.05)); }
+vec2 sceneRunnerUp(vec3 p) { return vec2(sceneSDF(p), 1e10); }
+#pragma glslify: raymarch = require('../shaders/raymarch/raymarch.glsl', map = sceneSDF, mapRunnerUp = sceneRunnerUp)
+vec4 kernel(vec4 a, vec4 b, int index) { return raymarch(a.xyz, b.xyz); }`;
+  const march = async (defines) => {
+    const out = await runChecked(page, { glsl, defines: { RAYMARCH_HIT_EPSILON: '1e-5', ...defines }, count: 1, inputs: [pack([[-0.36, 0, 0]]), pack([[1, 0, 0]])] });
+    return { t: out[0], steps: out[1], status: out[2] };
+  };
+
+  it('hits the far ring at x = 0.37, relaxed or not', async () => {
+    const runs = {
+      plain: await march({}),
+      'automatic, omega 1, runner-up': await march({ RAYMARCH_OMEGA: '1.0', RAYMARCH_AUTO_OMEGA: 1, RAYMARCH_RUNNER_UP: 1 }),
+      'automatic, omega 1.9, runner-up': await march({ RAYMARCH_OMEGA: '1.9', RAYMARCH_AUTO_OMEGA: 1, RAYMARCH_RUNNER_UP: 1 }),
+      'fixed 1.6, runner-up': await march({ RAYMARCH_OMEGA: '1.6', RAYMARCH_RUNNER_UP: 1 }),
+    };
+    console.log(`torus hole: ${Object.entries(runs).map(([k, r]) => `${k}: ${r.status} at x = ${(r.t - 0.36).toFixed(5)} in ${r.steps}`).join('; ')}`);
+    for (const [k, r] of Object.entries(runs)) {
+      expect(r.status, k).toBe(1);
+      expect(Math.abs(r.t - 0.36 - 0.37), k).toBeLessThan(1e-4);
+    }
   });
 });
 
