@@ -139,7 +139,7 @@ function findings(results) {
       lines.push(
         `- **${slug}, enhanced sphere tracing against plain** (the scene as the demo draws it, clipped to the shapes' box; everything else as in balanced; plain, ω 1: ${fmt(plain.meanSteps, 2)} mean steps per pixel, ${spread(plain)}; every sample counted, undone ones too): the best, ${best === balanced ? "the balanced preset's automatic ω" : best.label}: ${describe(best)}${best === balanced ? '' : `; the balanced preset's: ${describe(balanced)}`}; the best fixed ω, ${bestFixed.label}: ${describe(bestFixed)}. The claim "at least 20% fewer steps, masks within 0.1%" ${verdict(saving >= 0.2 && best.maskDiffVsPlain <= 0.001)}.`,
       );
-      const noRunnerUp = withoutRunnerUp.sort((a, b) => a.meanSteps - b.meanSteps)[0];
+      const noRunnerUp = withoutRunnerUp.filter((r) => r.settings.values.autoomega).sort((a, b) => a.meanSteps - b.meanSteps)[0];
       if (noRunnerUp)
         lines.push(
           `  ${slug} gives the marcher a runner-up, a bound on the distance to every shape but the nearest, which caps a relaxed step where the nearest shape changes (there, with the distance alone, the slope's step fails), and with it ω bounds no automatic step. Without it, on the scene's distance alone, the best automatic ω (${noRunnerUp.label.replace(', without the runner-up', '')}): ${describe(noRunnerUp)}; with it, balanced takes ${ratio(balanced, noRunnerUp).text} the time.`,

@@ -720,8 +720,8 @@ describe('over-relaxation with a runner-up: the nearest shape concave', () => {
   // A torus (R 0.42, r 0.05) in the xz-plane, alone (runner-up 1e10); the ray runs along +x
   // through its hole from x = -0.36, where the distance rises towards the centre and falls
   // again to the far ring, which the ray enters at x = R - r = 0.37. A step sized by the
-  // rising slope there reaches past the ring: only the overlap test stops it, with omega 1
-  // (relaxation off) as well as above.
+  // rising slope there reaches past the ring, and only the overlap test stops it; with omega
+  // 1 (relaxation off) no step may be longer than d, runner-up or not.
   const glsl = `
 #pragma glslify: sdTorus = require('../shaders/sdf/sdTorus.glsl')
 float sceneSDF(vec3 p) { return sdTorus(p, vec2(0.42, 0.05)); }
