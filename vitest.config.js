@@ -14,6 +14,8 @@ export default defineConfig({
           globalSetup: ['test/browser/globalSetup.js'],
           // One Chromium at a time: SwiftShader already uses every core.
           fileParallelism: false,
+          // Files share one worker (and the one Chromium globalSetup starts): no start-up per file.
+          isolate: false,
           testTimeout: 120_000,
           hookTimeout: 180_000,
         },

@@ -206,7 +206,9 @@ describe('the in-page editor', () => {
       await cdp.send('Browser.setDownloadBehavior', { behavior: 'allow', downloadPath: dir });
       await page.click('.shader-editor-button[data-action="download"]');
       const file = path.join(dir, 'scene.glsl');
-      for (let i = 0; i < 100 && !fs.existsSync(file); i++) await new Promise((r) => setTimeout(r, 50));
+      // The file may exist before its bytes are in: wait for them.
+      const written = () => fs.existsSync(file) && fs.statSync(file).size > 0;
+      for (let i = 0; i < 100 && !written(); i++) await new Promise((r) => setTimeout(r, 50));
       expect(fs.readFileSync(file, 'utf8')).toBe(editedSource);
       await page.close();
     } finally {

@@ -1,8 +1,19 @@
+import { KEEP_OPEN_URL, startBrowser } from '../helpers/capture.js';
 import { serveBuiltSite } from '../helpers/site.js';
 
-/** Builds the site once (with the test fixtures) and serves it for every browser test. */
+/**
+ * Builds the site once (with the test fixtures) and serves it for every browser test, and
+ * starts one Chromium that every test file connects to (launchBrowser reads RAYLAB_BROWSER_WS).
+ */
 export default async function setup(project) {
   const site = await serveBuiltSite();
+  const browser = await startBrowser();
+  const [first] = await browser.pages();
+  await (first ?? (await browser.newPage())).goto(KEEP_OPEN_URL);
+  process.env.RAYLAB_BROWSER_WS = browser.wsEndpoint();
   project.provide('siteUrl', site.url);
-  return () => site.close();
+  return async () => {
+    await browser.close();
+    await site.close();
+  };
 }

@@ -1,4 +1,5 @@
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
+import { PNG } from 'pngjs';
 import { demoPath, demos } from '../../demos/demos.js';
 import { capturePage, launchBrowser, lumaSpread } from '../helpers/capture.js';
 import { captureQuery, compareWithGolden } from '../helpers/goldens.js';
@@ -18,7 +19,7 @@ describe('every demo through the capture contract', () => {
     const { slug } = demo;
     it(`${slug} matches its golden, is not flat, logs no error and is repeatable`, async () => {
       const url = `${siteUrl}${demoPath(slug)}${captureQuery(demo)}`;
-      const first = await capturePage(browser, url);
+      const first = await capturePage(browser, url, { keepOpen: true });
       expect(first.problems).toEqual([]);
       expect(first.ready.errors).toEqual([]);
       expect(first.ready).toMatchObject({ time: 1, width: 320, height: 180 });
@@ -28,8 +29,17 @@ describe('every demo through the capture contract', () => {
       expect(result.missing, `no golden for ${slug}: run npm run screenshots, look at it, commit it`).toBe(false);
       expect(result.share, `${slug} differs from its golden on ${result.differing} pixels; see ${result.output}`).toBeLessThanOrEqual(0.001);
 
-      const second = await capturePage(browser, url);
-      expect(Buffer.compare(first.png.data, second.png.data), 'two captures of the same frame differ').toBe(0);
+      // The same frame drawn again from scratch (an accumulating scene gathers its samples anew)
+      // must be the same pixels: no state carried over, no clock read.
+      await first.page.evaluate(async () => {
+        const { stage } = window.raylab;
+        stage.invalidate();
+        await stage.nextFrame();
+        while (stage.converging) await stage.nextFrame();
+      });
+      const again = PNG.sync.read(Buffer.from(await (await first.page.$('canvas')).screenshot({ type: 'png' })));
+      await first.page.close();
+      expect(Buffer.compare(first.png.data, again.data), 'the frame drawn again differs').toBe(0);
     });
   }
 });

@@ -3,9 +3,28 @@ import puppeteer from 'puppeteer-core';
 import { PNG } from 'pngjs';
 import { CHROME_FLAGS, findChrome } from './chrome.js';
 
+/** The page a shared browser keeps open, so that closing every test's pages leaves it running. */
+export const KEEP_OPEN_URL = 'about:blank#raylab-keep';
+
 /** Starts headless Chromium on SwiftShader. */
-export function launchBrowser() {
+export function startBrowser() {
   return puppeteer.launch({ executablePath: findChrome(), headless: true, args: CHROME_FLAGS });
+}
+
+/**
+ * A headless Chromium on SwiftShader: the test run's shared one when RAYLAB_BROWSER_WS names
+ * it (a launch costs 2–3 s; the browser tests' global setup starts one for all files), else
+ * a new one. On the shared one, close() closes the pages opened since and lets go.
+ */
+export async function launchBrowser() {
+  const endpoint = process.env.RAYLAB_BROWSER_WS;
+  if (!endpoint) return startBrowser();
+  const browser = await puppeteer.connect({ browserWSEndpoint: endpoint });
+  browser.close = async () => {
+    for (const page of await browser.pages()) if (page.url() !== KEEP_OPEN_URL) await page.close().catch(() => {});
+    await browser.disconnect();
+  };
+  return browser;
 }
 
 /**
