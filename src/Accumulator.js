@@ -88,6 +88,11 @@ export class Accumulator {
     });
   }
 
+  /** Bytes each pixel costs across the three targets. */
+  get bytesPerPixel() {
+    return this.targets.length * { float32: 16, float16: 8, uint8: 4 }[this.precision];
+  }
+
   /** Forgets every sample (camera, size or scene changed). */
   reset() {
     this.samples = 0;

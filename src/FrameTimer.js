@@ -17,7 +17,9 @@ export class FrameTimer {
 
   begin() {
     this.collect();
-    if (this.ext) {
+    // A lost context makes no queries (createQuery gives null, and beginQuery(null) throws).
+    if (this.gl.isContextLost()) this.started = performance.now();
+    else if (this.ext) {
       this.query = this.gl.createQuery();
       this.gl.beginQuery(this.ext.TIME_ELAPSED_EXT, this.query);
     } else {
@@ -27,7 +29,9 @@ export class FrameTimer {
 
   end() {
     const gl = this.gl;
-    if (this.ext) {
+    if (gl.isContextLost()) {
+      this.query = null;
+    } else if (this.ext && this.query) {
       gl.endQuery(this.ext.TIME_ELAPSED_EXT);
       this.pending.push(this.query);
       this.query = null;
@@ -39,7 +43,7 @@ export class FrameTimer {
 
   /** Picks up finished timer queries (dropping them all if the GPU was disjoint). */
   collect() {
-    if (!this.ext) return;
+    if (!this.ext || this.gl.isContextLost()) return;
     const gl = this.gl;
     const disjoint = gl.getParameter(this.ext.GPU_DISJOINT_EXT);
     while (this.pending.length > 0) {

@@ -4,8 +4,14 @@ import { Mouse } from './Mouse.js';
 import { parseShaderLog } from './shaderErrors.js';
 import { Accumulator } from './Accumulator.js';
 import { FrameTimer } from './FrameTimer.js';
+import { MAX_FLOAT_TARGET_BYTES, MAX_PIXELS, fitSize, maxSide } from './limits.js';
+import { checkShaderSource, deletingProgramsOnThrow } from './shaderGuard.js';
+import { activeUniforms, describeValue, uniformMisfits, valueFits } from './uniformShapes.js';
 
 const VERTEX_SHADER = 'void main() { gl_Position = vec4(position.xy, 0.0, 1.0); }';
+
+/** Samples per pixel an accumulating scene gathers when nothing asks for another count. */
+export const DEFAULT_TARGET_SAMPLES = 4096;
 
 /**
  * The runtime: one WebGL2 renderer drawing one fragment shader on a full-screen quad.
@@ -83,14 +89,17 @@ export class Stage {
     this.timer = this.makeTimer();
     this.resolutionScale = 1;
     this.adaptive = { enabled: false, targetMs: 1000 / 60, floor: 0.25, pinned: false };
-    this.uniforms = {
-      ...uniforms,
+    // No prototype: a uniform named `__proto__` or `constructor` is a uniform like any other.
+    this.uniforms = Object.assign(Object.create(null), uniforms, {
       resolution: { value: new Vector2(1, 1) },
       time: { value: 0 },
       mouse: { value: new Vector4() },
       frame: { value: 0 },
       samples: { value: 0 },
-    };
+    });
+    this.shapes = new Map(); // the linked program's active uniforms
+    this.pending = null; // a shader given while the context was lost
+    this.halted = null; // the error of a draw that threw, until something changes
     this.beforeDraw = beforeDraw;
     this.glslVersion = glslVersion;
     this.timeNames = ['time', 'frame', ...animatedUniforms];
@@ -109,7 +118,7 @@ export class Stage {
     this.fragmentShader = null;
     this.accumulator = null;
     this.samplesPerFrame = 1;
-    this.targetSamples = 4096;
+    this.sampleTarget = null; // samples to gather, when given (?spp, the spp attribute)
     if (accumulate) {
       this.accumulator = new Accumulator(this.renderer, this.mesh.geometry, accumulate);
       this.samplesPerFrame = Math.max(1, Math.round(accumulate.samplesPerFrame ?? 1));
@@ -118,6 +127,10 @@ export class Stage {
     this.onContextRestored = () => {
       this.timer = this.makeTimer();
       this.accumulator?.reset();
+      // The restored context links programs anew: their active uniforms decide what is drawn.
+      const { source, defines } = this.pending ?? { source: this.fragmentShader, defines: this.defines };
+      this.pending = null;
+      if (source !== null) this.setShader(source, defines);
       this.invalidate();
     };
     this.glCanvas.addEventListener('webglcontextrestored', this.onContextRestored);
@@ -148,6 +161,13 @@ export class Stage {
    * @returns {object[]} the compile errors ([] on success)
    */
   setShader(source, defines = this.defines) {
+    if (this.renderer.getContext().isContextLost()) {
+      // Nothing links on a lost context: compile once it is back (onContextRestored).
+      this.pending = { source, defines: { ...defines } };
+      return [];
+    }
+    const refused = checkShaderSource(source);
+    if (refused.length) return this.refuse(refused);
     const material = new ShaderMaterial({
       vertexShader: VERTEX_SHADER,
       fragmentShader: source,
@@ -157,29 +177,60 @@ export class Stage {
       depthTest: false,
       depthWrite: false,
     });
-    const previous = this.mesh.material;
-    this.mesh.material = material;
-    this.renderer.compile(this.scene, this.camera);
-    const program = this.renderer.properties.get(material).currentProgram;
-    const active = program ? program.getUniforms().map : {};
-    const diagnostics = program?.diagnostics;
-    if (!program || (diagnostics && diagnostics.runnable === false)) {
-      const errors = this.describeFailure(source, diagnostics);
-      this.mesh.material = previous;
-      material.dispose();
-      this.errors = errors;
-      this.onErrors(errors);
-      return errors;
+    const errors = this.compile(material, source);
+    if (errors.length) {
+      material.dispose(); // releases its program: three deletes it once no material uses it
+      return this.refuse(errors);
     }
-    previous?.dispose();
+    this.mesh.material?.dispose();
+    this.mesh.material = material;
     this.fragmentShader = source;
     this.defines = { ...defines };
-    this.animated = this.timeNames.some((name) => name in active);
-    this.readsMouse = this.mouseNames.some((name) => name in active);
+    this.animated = this.timeNames.some((name) => this.shapes.has(name));
+    this.readsMouse = this.mouseNames.some((name) => this.shapes.has(name));
+    this.halted = null;
     this.errors = [];
     this.onErrors([]);
     this.invalidate();
     return [];
+  }
+
+  /**
+   * Links `material` off to the side (the mesh keeps the shader it draws) and checks that
+   * every active uniform's value fits its type. @returns {object[]} errors, [] when it can draw
+   */
+  compile(material, source) {
+    const previous = this.mesh.material;
+    this.mesh.material = material;
+    let program;
+    try {
+      deletingProgramsOnThrow(this.renderer.getContext(), () => this.renderer.compile(this.scene, this.camera));
+      program = this.renderer.properties.get(material).currentProgram;
+    } catch (error) {
+      return [{ message: `three.js could not build the program: ${error.message}`, file: null, line: null, context: [] }];
+    } finally {
+      this.mesh.material = previous;
+    }
+    let shapes;
+    try {
+      // Its first use checks the link and fills in diagnostics (three r187: onFirstUse).
+      shapes = program ? activeUniforms(program) : new Map();
+    } catch (error) {
+      return [{ message: `three.js could not read the program's uniforms: ${error.message}`, file: null, line: null, context: [] }];
+    }
+    const diagnostics = program?.diagnostics;
+    if (!program || (diagnostics && diagnostics.runnable === false)) return this.describeFailure(source, diagnostics);
+    const errors = uniformMisfits(shapes, this.uniforms, source);
+    if (errors.length === 0) this.shapes = shapes;
+    return errors;
+  }
+
+  /** The shader drawn so far keeps running; the errors are reported, and a frame is due (not a change) so that `ready` resolves. */
+  refuse(errors) {
+    this.errors = errors;
+    this.onErrors(errors);
+    this.dirty = true;
+    return errors;
   }
 
   makeTimer() {
@@ -198,9 +249,19 @@ export class Stage {
     return errors;
   }
 
-  /** Sets a uniform's value (creating it if new) and schedules a redraw. */
+  /**
+   * Sets a uniform's value (creating it if new) and schedules a redraw. A value that does
+   * not fit the linked program's uniform of that name is refused with a warning.
+   * @returns {boolean} whether it was set
+   */
   setUniform(name, value) {
-    if (!this.uniforms[name]) {
+    const shape = this.shapes.get(name);
+    if (shape && !valueFits(shape, value)) {
+      console.warn(`raylab: ignoring ${name} = ${describeValue(value)} (the shader declares ${shape.glsl}${shape.array ? '[]' : ''} ${name})`);
+      return false;
+    }
+    this.halted = null;
+    if (!Object.hasOwn(this.uniforms, name)) {
       this.uniforms[name] = { value };
       // three lists a linked program's uniform values once (r187: uniformsList) and does not
       // look again for the same program, so a uniform added after the link needs the list
@@ -208,6 +269,7 @@ export class Stage {
       if (this.mesh.material) this.renderer.properties.get(this.mesh.material).uniformsList = null;
     } else this.uniforms[name].value = value;
     this.invalidate();
+    return true;
   }
 
   /** Asks for a redraw on the next animation frame (and restarts any accumulation). */
@@ -224,6 +286,24 @@ export class Stage {
   /** True while an accumulating scene has fewer samples than it aims for. */
   get converging() {
     return this.accumulator !== null && this.fragmentShader !== null && this.accumulator.samples < this.targetSamples;
+  }
+
+  /**
+   * Samples an accumulating scene gathers, then rests: `spp` if given; under a frozen clock
+   * (the capture contract) one frame's, so that the canvas stays as `ready` described it;
+   * else DEFAULT_TARGET_SAMPLES.
+   */
+  setSampleTarget(spp = null) {
+    this.targetSamples = spp;
+  }
+
+  get targetSamples() {
+    return this.sampleTarget ?? (this.clock.frozen ? this.samplesPerFrame : DEFAULT_TARGET_SAMPLES);
+  }
+
+  /** A number of samples, or null for the default above. */
+  set targetSamples(spp) {
+    this.sampleTarget = spp;
   }
 
   /** Pins time and the frame number (0 unless given): the capture contract's ?t= and ?frame=. */
@@ -333,13 +413,28 @@ export class Stage {
     };
   }
 
-  /** @returns {number[]} the drawing-buffer size the canvas's CSS size asks for */
+  /**
+   * @returns {number[]} the drawing-buffer size the canvas's CSS size asks for, scaled down
+   *   (same aspect, with a warning) to fit the context's limits and the pixel budget
+   */
   bufferSize() {
     const ratio = Math.min(window.devicePixelRatio || 1, this.maxPixelRatio) * this.resolutionScale;
-    return [
-      Math.max(1, Math.round(this.canvas.clientWidth * ratio)),
-      Math.max(1, Math.round(this.canvas.clientHeight * ratio)),
-    ];
+    const width = Math.max(1, Math.round(this.canvas.clientWidth * ratio));
+    const height = Math.max(1, Math.round(this.canvas.clientHeight * ratio));
+    const gl = this.renderer.getContext();
+    const fit = fitSize(width, height, maxSide(gl), this.pixelBudget());
+    const key = `${width}x${height}`;
+    if (fit.clamped && this.clampWarned !== key) {
+      this.clampWarned = key;
+      console.warn(`raylab: ${width}×${height} is over this device's limits or the ${MAX_PIXELS}-pixel budget; drawing at ${fit.width}×${fit.height}`);
+    }
+    return [fit.width, fit.height];
+  }
+
+  /** Pixels one frame may have: the budget, less for a scene that accumulates in float targets. */
+  pixelBudget() {
+    if (!this.accumulator) return MAX_PIXELS;
+    return Math.min(MAX_PIXELS, Math.floor(MAX_FLOAT_TARGET_BYTES / this.accumulator.bytesPerPixel));
   }
 
   /** Resizes the drawing buffer to the canvas's CSS size times the capped pixel ratio. */
@@ -347,52 +442,101 @@ export class Stage {
     const [width, height] = this.bufferSize();
     if (this.shared) {
       if (this.canvas.width !== width || this.canvas.height !== height) [this.canvas.width, this.canvas.height] = [width, height];
-      // The shared drawing buffer only grows, to the largest frame asked of it.
-      const gl = this.glCanvas;
-      if (gl.width < width || gl.height < height) this.renderer.setSize(Math.max(gl.width, width), Math.max(gl.height, height), false);
-      this.renderer.setViewport(0, 0, width, height);
+      this.growSharedBuffer(width, height);
+      this.renderer.setViewport(0, 0, this.canvas.width, this.canvas.height);
     } else if (this.canvas.width !== width || this.canvas.height !== height) this.renderer.setSize(width, height, false);
-    this.uniforms.resolution.value.set(width, height);
+    this.uniforms.resolution.value.set(this.canvas.width, this.canvas.height);
+  }
+
+  /**
+   * The shared drawing buffer only grows, to the largest frame asked of it, within the pixel
+   * budget (past it, to this frame's size alone). Where the browser gave a smaller buffer
+   * than the canvas asks, the canvas shrinks to that buffer, so that canvas and buffer
+   * pixels are one (browsers differ on which drawImage reads), and the frame fits in it.
+   */
+  growSharedBuffer(width, height) {
+    const canvas = this.glCanvas;
+    const gl = this.renderer.getContext();
+    const shrunk = () => gl.drawingBufferWidth < canvas.width || gl.drawingBufferHeight < canvas.height;
+    if (shrunk()) this.renderer.setSize(gl.drawingBufferWidth, gl.drawingBufferHeight, false);
+    if (canvas.width < width || canvas.height < height) {
+      let [w, h] = [Math.max(canvas.width, width), Math.max(canvas.height, height)];
+      if (w * h > MAX_PIXELS) [w, h] = [width, height];
+      this.renderer.setSize(w, h, false);
+      if (shrunk()) this.renderer.setSize(gl.drawingBufferWidth, gl.drawingBufferHeight, false);
+    }
+    // Setting a canvas's size clears it, even to the same size.
+    const [fitWidth, fitHeight] = [Math.min(width, canvas.width), Math.min(height, canvas.height)];
+    if (this.canvas.width !== fitWidth) this.canvas.width = fitWidth;
+    if (this.canvas.height !== fitHeight) this.canvas.height = fitHeight;
+  }
+
+  /** Copies the frame from the bottom-left corner of the shared drawing buffer onto the element's canvas. */
+  copyOut(width, height) {
+    this.output.drawImage(this.glCanvas, 0, this.glCanvas.height - height, width, height, 0, 0, width, height);
   }
 
   /** Draws one frame now. */
   draw() {
     this.dirty = false;
-    this.resize();
-    const { width, height } = this.canvas;
-    this.uniforms.time.value = shaderTime(this.clock.getElapsed());
-    this.uniforms.mouse.value.fromArray(this.mouse.toUniform(width, height));
-    this.uniforms.frame.value = this.frame;
-    this.beforeDraw?.(this.uniforms, { width, height, frozen: this.clock.frozen });
-    // With no shader that ever compiled there is nothing to draw; listeners still hear of
-    // the frame, so that a page waiting for it (the capture contract's ready) never hangs.
     this.timer.begin();
     try {
-      if (this.mesh.material && this.accumulator) {
-        if (this.changed || (this.animated && !this.clock.frozen)) this.accumulator.reset();
-        this.uniforms.samples.value = this.accumulator.samples;
-        this.accumulator.frame(this.camera, width, height, (target) => {
-          this.renderer.setRenderTarget(target);
-          this.renderer.render(this.scene, this.camera);
-        });
-        this.accumulator.samples += this.samplesPerFrame;
-      } else if (this.mesh.material) {
-        this.renderer.render(this.scene, this.camera);
-      }
+      this.resize();
+      this.setFrameUniforms();
+      if (!this.halted) this.render();
+    } catch (error) {
+      this.halt(error);
     } finally {
-      // A throw (a uniform three cannot upload) must not leave a timer query open.
+      this.renderer.setRenderTarget(null); // a throw may leave an accumulation target bound
       this.timer.end();
     }
-    // A shared renderer drew into the bottom-left corner of its drawing buffer: copy that
-    // out (drawingBufferHeight: the browser may give a smaller buffer than the canvas asks).
+    const { width, height } = this.canvas;
     const gl = this.renderer.getContext();
-    if (this.shared && this.mesh.material && !gl.isContextLost()) this.output.drawImage(this.glCanvas, 0, gl.drawingBufferHeight - height, width, height, 0, 0, width, height);
+    if (this.shared && this.mesh.material && !this.halted && !gl.isContextLost()) this.copyOut(width, height);
     this.changed = false;
     this.mouse.frameDrawn();
     if (!this.frameFrozen) this.frame += 1;
     this.framesDrawn += 1;
     const info = { frame: this.uniforms.frame.value, time: this.uniforms.time.value, width, height, samples: this.samples };
     for (const listener of this.drawListeners) listener(info);
+  }
+
+  setFrameUniforms() {
+    const { width, height } = this.canvas;
+    this.uniforms.time.value = shaderTime(this.clock.getElapsed());
+    this.uniforms.mouse.value.fromArray(this.mouse.toUniform(width, height));
+    this.uniforms.frame.value = this.frame;
+    this.beforeDraw?.(this.uniforms, { width, height, frozen: this.clock.frozen });
+  }
+
+  /**
+   * The shader, into the accumulation or onto the canvas. With no shader that ever compiled
+   * there is nothing to draw; listeners still hear of the frame, so that a page waiting for
+   * it (the capture contract's ready) never hangs.
+   */
+  render() {
+    if (!this.mesh.material) return;
+    if (!this.accumulator) return this.renderer.render(this.scene, this.camera);
+    if (this.changed || (this.animated && !this.clock.frozen)) this.accumulator.reset();
+    this.uniforms.samples.value = this.accumulator.samples;
+    this.accumulator.frame(this.camera, this.canvas.width, this.canvas.height, (target) => {
+      this.renderer.setRenderTarget(target);
+      this.renderer.render(this.scene, this.camera);
+    });
+    this.accumulator.samples += this.samplesPerFrame;
+  }
+
+  /**
+   * A draw threw (three could not upload a value, say): drawing stops until the shader or a
+   * uniform changes. Said once: the same failure again replaces the error, silently.
+   */
+  halt(error) {
+    this.halted = error;
+    const message = `a frame failed: ${error.message}`;
+    const others = this.errors.filter((e) => !e.message.startsWith('a frame failed:'));
+    if (this.errors.some((e) => e.message === message)) return;
+    console.error(`raylab: ${message}`);
+    this.refuse([...others, { message, file: null, line: null, context: [] }]);
   }
 
   /**
@@ -464,7 +608,7 @@ export class Stage {
   async timeFramesGpu(frames = 10) {
     const gl = this.renderer.getContext();
     const ext = gl.getExtension('EXT_disjoint_timer_query_webgl2');
-    if (!ext) return null;
+    if (!ext || gl.isContextLost()) return null;
     this.resize();
     const target = new WebGLRenderTarget(this.canvas.width, this.canvas.height, { depthBuffer: false, ...(this.accumulator ? { type: this.accumulator.type } : {}) });
     this.renderer.setRenderTarget(target);
@@ -480,7 +624,12 @@ export class Stage {
     this.renderer.setRenderTarget(null);
     const times = [];
     for (const query of queries) {
-      while (!gl.getQueryParameter(query, gl.QUERY_RESULT_AVAILABLE)) await new Promise((r) => setTimeout(r, 5));
+      // A lost context never makes a result available: give up rather than poll forever.
+      while (!gl.isContextLost() && !gl.getQueryParameter(query, gl.QUERY_RESULT_AVAILABLE)) await new Promise((r) => setTimeout(r, 5));
+      if (gl.isContextLost()) {
+        target.dispose();
+        return null;
+      }
       times.push(gl.getQueryParameter(query, gl.QUERY_RESULT) / 1e6);
       gl.deleteQuery(query);
     }

@@ -3,13 +3,26 @@
  * `warn` and replaced by the default (null: not given); nothing here throws.
  *
  * - t=SECONDS   the clock frozen at that time (finite, >= 0)
- * - frame=N     the frame uniform (whole number >= 0)
+ * - frame=N     the frame uniform (whole number, 0..2147483647: it is a GLSL int)
  * - mouse=X,Y   the pointer held at X,Y, 0..1 of the canvas, origin bottom-left
  * - size=WxH    the canvas's CSS size in pixels (1..8192 each)
  * - spp=N       samples per pixel an accumulating scene gathers before `ready` resolves;
  *               clamped to [1, 65536] (with a warning)
  */
 export const SPP_RANGE = [1, 65536];
+
+/** The largest frame number: `frame` is a 32-bit signed int in GLSL. */
+export const MAX_FRAME = 2 ** 31 - 1;
+
+const DECIMAL = /^\s*[+-]?(\d+(\.\d*)?|\.\d+)(e[+-]?\d+)?\s*$/i;
+
+/**
+ * A number written in decimal (`1`, `-0.5`, `2e3`), else NaN: Number() alone also takes
+ * `0x10`, `0b1`, `Infinity` and the empty string, which no one means in a URL or attribute.
+ */
+export function parseDecimal(raw) {
+  return typeof raw === 'string' && DECIMAL.test(raw) ? Number(raw) : NaN;
+}
 
 /**
  * One parser per parameter: `(raw, bad, warn) => value or null`, where `bad(why)` reports a
@@ -18,19 +31,19 @@ export const SPP_RANGE = [1, 65536];
  */
 export const CAPTURE_PARSERS = {
   t(raw, bad) {
-    const t = raw.trim() === '' ? NaN : Number(raw);
+    const t = parseDecimal(raw);
     if (Number.isFinite(t) && t >= 0) return t;
     bad('want seconds, a finite number >= 0');
     return null;
   },
   frame(raw, bad) {
     const frame = /^\d+$/.test(raw.trim()) ? Number(raw) : NaN;
-    if (Number.isSafeInteger(frame)) return frame;
-    bad('want a whole number >= 0');
+    if (frame <= MAX_FRAME) return frame;
+    bad(`want a whole number from 0 to ${MAX_FRAME}`);
     return null;
   },
   mouse(raw, bad) {
-    const parts = raw.split(',').map((s) => (s.trim() === '' ? NaN : Number(s)));
+    const parts = raw.split(',').map(parseDecimal);
     if (parts.length === 2 && parts.every((v) => Number.isFinite(v) && v >= 0 && v <= 1)) return parts;
     bad('want X,Y with each in 0..1');
     return null;
@@ -43,7 +56,7 @@ export const CAPTURE_PARSERS = {
     return null;
   },
   spp(raw, bad, warn) {
-    const spp = raw.trim() === '' ? NaN : Number(raw);
+    const spp = parseDecimal(raw);
     if (Number.isNaN(spp)) {
       bad('want a whole number of samples');
       return null;

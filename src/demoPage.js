@@ -149,7 +149,7 @@ export function runDemo(demo) {
 
 /** An accumulating scene says how many samples it has, and warns when its targets are not float32. */
 function showSamples(stage, capture, spp) {
-  if (spp !== null) stage.targetSamples = spp;
+  stage.setSampleTarget(spp);
   if (stage.accumulator.precision !== 'float32') {
     const warning = `raylab: float32 render targets unavailable, accumulating in ${stage.accumulator.precision}; expect banding`;
     console.warn(warning);

@@ -12,7 +12,14 @@
 /** A bundle's first line: `// glslify-files: 1=<file> 2=<file> ...` (read by src/shaderErrors.js). */
 export const FILES_COMMENT = '// glslify-files:';
 
-const MARKER = /\s*\/\/@rl:(\d+):(\d+)$/;
+const MARKER = /\/\/@rl:(\d+):(\d+)$/;
+
+/** A line's marker and the text before it (white space before the marker dropped), found without backtracking. */
+function splitMarker(rawLine) {
+  const at = rawLine.lastIndexOf('//@rl:');
+  const match = at === -1 ? null : MARKER.exec(rawLine.slice(at));
+  return match ? { match, line: rawLine.slice(0, at).trimEnd() } : { match: null, line: rawLine };
+}
 
 /** Thrown when a shader cannot be bundled; `file` and `line` are where the bad pragma stands. */
 export class GlslBundleError extends Error {
@@ -84,14 +91,18 @@ export function createLineMarker(entryFile, entrySource, isEntry = (file) => fil
       index = files.push(file) - 1;
       texts.push(source);
     }
-    return source
-      .split('\n')
+    const lines = source.split('\n');
+    return lines
       .map((line, i) => {
         const trimmed = line.trim();
+        const marker = `//@rl:${index + 1}:${i + 1}`;
+        const continued = i > 0 && lines[i - 1].trimEnd().endsWith('\\');
         // Preprocessor lines run to the end of the line (a comment would become part of a
-        // pragma), and a continued line must keep its backslash last.
-        if (trimmed === '' || trimmed.startsWith('#') || trimmed.endsWith('\\')) return line;
-        return `${line} //@rl:${index + 1}:${i + 1}`;
+        // pragma), so theirs stands on a line of its own before them; glslify's pragmas go.
+        if (trimmed.startsWith('#') && !continued) return /^#\s*pragma\s+glslify:/.test(trimmed) ? line : `${marker}\n${line}`;
+        // A continued line must keep its backslash last.
+        if (trimmed === '' || trimmed.endsWith('\\')) return line;
+        return `${line} ${marker}`;
       })
       .join('\n');
   };
@@ -111,14 +122,15 @@ export function addLineDirectives(bundled, names, texts = []) {
   let expectedFile = 0;
   let expectedLine = 0;
   for (const rawLine of bundled.split('\n')) {
-    const match = MARKER.exec(rawLine);
-    const line = match ? rawLine.slice(0, match.index) : rawLine;
+    const { match, line } = splitMarker(rawLine);
     if (match) {
       const file = Number(match[1]);
       const lineNo = Number(match[2]);
       if (file !== expectedFile || lineNo !== expectedLine) out.push(`#line ${lineNo} ${file}`);
       expectedFile = file;
       expectedLine = lineNo;
+      // A marker on a line of its own places the preprocessor line after it.
+      if (line.trim() === '') continue;
     }
     if (/^\s*#pragma\s+glslify:/.test(line)) {
       // glslify passes a pragma it cannot parse through untouched; the compiler would

@@ -5,6 +5,7 @@
  * ?adaptive=1&target=33) and turned into defines and uniforms. The knob table comes from
  * the demo (e.g. shaders/raymarch/quality.js); nothing here knows a chunk.
  */
+import { parseDecimal } from './captureParams.js';
 
 /** A GLSL literal for a knob value. */
 export function glslLiteral(knob, value) {
@@ -31,7 +32,7 @@ export function readQuality(quality, search, warn = console.warn) {
   for (const knob of quality.knobs) {
     if (!search.has(knob.name)) continue;
     const raw = search.get(knob.name);
-    const value = raw.trim() === '' ? NaN : Number(raw);
+    const value = parseDecimal(raw);
     if (!Number.isFinite(value)) {
       warn(`raylab: ignoring ?${knob.name}=${raw} (want a number)`);
       continue;
@@ -55,14 +56,14 @@ export function readResolution(search, warn = console.warn) {
   const out = { scale: 1, adaptive: false, targetMs: 1000 / 60 };
   if (search.has('scale')) {
     const raw = search.get('scale');
-    const scale = Number(raw);
+    const scale = parseDecimal(raw);
     if (Number.isFinite(scale) && scale >= 0.1 && scale <= 1) out.scale = scale;
     else warn(`raylab: ignoring ?scale=${raw} (want 0.1..1)`);
   }
   if (search.has('adaptive')) out.adaptive = search.get('adaptive') === '1';
   if (search.has('target')) {
     const raw = search.get('target');
-    const target = Number(raw);
+    const target = parseDecimal(raw);
     if (Number.isFinite(target) && target > 0 && target <= 10_000) out.targetMs = target;
     else warn(`raylab: ignoring ?target=${raw} (want milliseconds, 0..10000)`);
   }

@@ -28,6 +28,8 @@ export function bundleFiles(source) {
 export function parseShaderLog(log, source, prefixLines = 0) {
   const files = bundleFiles(source);
   const located = locateLines(source);
+  const byLine = new Map(); // "file:line" → index in located, the first of each
+  located.forEach((l, i) => byLine.has(`${l.file}:${l.line}`) || byLine.set(`${l.file}:${l.line}`, i));
   const errors = [];
   for (const raw of log.split('\n')) {
     const match = /^\s*(?:ERROR|WARNING):\s*(\d+):(\d+):\s*(.*)$/.exec(raw);
@@ -44,7 +46,7 @@ export function parseShaderLog(log, source, prefixLines = 0) {
     if (files.has(fileIndex)) {
       file = files.get(fileIndex);
       line = lineNo;
-      sourceIndex = located.findIndex((l) => l.file === fileIndex && l.line === lineNo);
+      sourceIndex = byLine.get(`${fileIndex}:${lineNo}`) ?? -1;
     } else {
       // Source string 0: three's prefix, then the author's source when it has no #line.
       sourceIndex = lineNo - prefixLines - 1;
@@ -54,6 +56,26 @@ export function parseShaderLog(log, source, prefixLines = 0) {
     errors.push({ message, file, line, context: contextAround(located, sourceIndex) });
   }
   return errors;
+}
+
+/**
+ * An error found before compiling, at a 0-based line of `source`, named as the compiler
+ * would name it: a bundle's file and line, else the line of the author's source.
+ */
+export function errorAtLine(source, lineIndex, message) {
+  return errorLocator(source)(lineIndex, message);
+}
+
+/** errorAtLine for many errors in one source: its lines are read once. */
+export function errorLocator(source) {
+  const files = bundleFiles(source);
+  const located = locateLines(source);
+  return (lineIndex, message) => {
+    const at = located[lineIndex];
+    const file = at && files.has(at.file) ? files.get(at.file) : null;
+    const line = at ? (file ? at.line : lineIndex + 1) : null;
+    return { message, file, line, context: contextAround(located, lineIndex) };
+  };
 }
 
 /** Each line of the source with the (file, line) the compiler assigns it. */

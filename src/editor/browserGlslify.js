@@ -26,6 +26,7 @@ import {
   explainBundleError,
   GlslBundleError,
 } from '../glslBundleCore.js';
+import { MAX_BUNDLE_CHARS, MAX_BUNDLE_MODULES } from '../limits.js';
 
 const tokenize = es300Tokenizer(tokenizeString);
 
@@ -43,7 +44,8 @@ const IMPORT = /#pragma glslify:\s*([^=\s]+)\s*=\s*require\(([^)]+)\)/;
 export function createBundler(library) {
   const texts = new Map();
   const load = (file) => {
-    if (!texts.has(file)) texts.set(file, library[file]());
+    // A failed fetch is forgotten, so that the next bundle tries again.
+    if (!texts.has(file)) texts.set(file, library[file]().catch((error) => (texts.delete(file), Promise.reject(error))));
     return texts.get(file);
   };
   const resolve = (name, from) => resolveRequire(name, from, library);
@@ -101,16 +103,27 @@ function requiredNames(source) {
  * glslify-deps' walk (glslify-deps/sync.js, Depper.prototype.add), step for step, so that
  * glslify-bundle sees the same list: ids in visiting order, a file added again each time it
  * is required (as glslify-deps does), the line-marking transform applied on every read.
+ * Re-adding a file's whole subtree per require grows with the number of paths through the
+ * tree, not its size: the walk stops, refused, once it has gathered MAX_BUNDLE_CHARS.
  */
 function bundleLoaded(entryPath, entrySource, loaded, resolve) {
   const marker = createLineMarker(entryPath, entrySource);
   const deps = [];
   const cache = {};
   let nextId = 0;
+  let gathered = 0;
   const add = (file, text) => {
     const dep = { id: nextId++, deps: {}, file, source: null, entry: nextId === 1 };
     deps.push(dep);
     dep.source = marker.mark(file, text);
+    gathered += dep.source.length;
+    // glslify-bundle's work grows with the square of the requires, not only their text.
+    if (deps.length > MAX_BUNDLE_MODULES) {
+      throw new GlslBundleError(`the bundle requires more than ${MAX_BUNDLE_MODULES} modules; refused`, entryPath, null);
+    }
+    if (gathered > MAX_BUNDLE_CHARS) {
+      throw new GlslBundleError(`the bundle grows past ${MAX_BUNDLE_CHARS} characters (its requires repeat a large subtree); refused`, entryPath, null);
+    }
     for (const name of requiredNames(dep.source)) {
       const resolved = resolve(name, file);
       const childText = resolved === null ? null : loaded.get(resolved);

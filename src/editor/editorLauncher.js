@@ -24,10 +24,16 @@ export function attachEditor({ demo, stage, capture, compile }) {
   // Only the demos' own scenes ship as editable sources (fixture pages have none).
   if (!demos.some((d) => d.slug === demo.name)) return;
   let opening = null;
+  // A failed open (the module or a source did not load) is said once and forgotten, so that
+  // the next click tries again.
   const open = () => {
-    opening ??= import('./ShaderEditor.js').then(({ openShaderEditor }) =>
-      openShaderEditor({ slug: demo.name, stage, compile }),
-    );
+    opening ??= import('./ShaderEditor.js')
+      .then(({ openShaderEditor }) => openShaderEditor({ slug: demo.name, stage, compile }))
+      .catch((error) => {
+        opening = null;
+        console.warn(`raylab: the editor did not open: ${error.message}`);
+        throw error;
+      });
     return opening;
   };
 
@@ -37,21 +43,22 @@ export function attachEditor({ demo, stage, capture, compile }) {
     button.className = 'edit-button';
     button.textContent = 'Edit GLSL';
     // The first click opens the panel (the editor shows itself); later ones toggle it.
-    button.addEventListener('click', () => (opening ? opening.then((editor) => editor.toggle()) : open()));
+    button.addEventListener('click', () => {
+      const toggle = opening !== null;
+      open().then((editor) => toggle && editor.toggle(), () => {});
+    });
     (document.querySelector('.info') ?? document.body).append(button);
   }
 
   const shared = hasSharedSource(location.hash);
   if (!shared && new URLSearchParams(location.search).get('edit') !== '1') return;
   const editor = open();
+  editor.catch(() => {}); // said in open(); ready below falls back to the demo's own frame
   if (shared && window.raylab) {
     const first = window.raylab.ready;
     window.raylab.ready = Promise.all([first, editor])
       .then(([, opened]) => opened.whenDrawn())
       .then((frame) => ({ ...frame, errors: window.raylab.errors }))
-      .catch((error) => {
-        console.warn(`raylab: the editor did not open: ${error.message}`);
-        return first;
-      });
+      .catch(() => first);
   }
 }

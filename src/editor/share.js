@@ -6,10 +6,14 @@
  *
  * A link is untrusted input. Before anything is compiled it must pass, in this order:
  * - the payload is at most MAX_PAYLOAD_CHARS characters of the base64url alphabet;
- * - it inflates to at most MAX_SOURCE_BYTES: the limit is on the expanded source, counted
- *   while inflating, so a deflate bomb stops at 64 KiB instead of filling memory;
+ * - it inflates to at most MAX_SOURCE_BYTES: the inflater is fed INFLATE_SLICE_BYTES at a
+ *   time and its output counted after each slice (a DecompressionStream queues all that one
+ *   input chunk inflates to), so a deflate bomb holds at most 64 KiB plus one slice's
+ *   expansion (deflate's ratio is at most about 1032:1) before it is refused;
  * - the bytes are valid UTF-8 (TextDecoder with fatal: true) and hold no control characters
- *   but tab, line feed and carriage return.
+ *   but tab, line feed and carriage return: no C0 or C1 controls, and none of Unicode's
+ *   bidirectional controls, by which shown code can differ from compiled code ("Trojan
+ *   Source", https://trojansource.codes/).
  * The text then goes only into the editor's document and to the GLSL compiler; logs and
  * messages about it are shown with textContent (see ShaderEditor.js).
  */
@@ -24,7 +28,11 @@ export const MAX_SOURCE_BYTES = 64 * 1024;
 /** The largest payload read from a hash: base64 of 64 KiB compressed, rounded up. */
 export const MAX_PAYLOAD_CHARS = Math.ceil((MAX_SOURCE_BYTES * 4) / 3) + 4;
 
-const CONTROL = /[\u0000-\u0008\u000B\u000C\u000E-\u001F\u007F]/;
+/** Input fed to the inflater at a time: at most ~264 KiB of output can queue up behind it. */
+export const INFLATE_SLICE_BYTES = 256;
+
+const CONTROL = /[\u0000-\u0008\u000B\u000C\u000E-\u001F\u007F-\u009F]/;
+const BIDI = /[\u061C\u200E\u200F\u202A-\u202E\u2066-\u2069]/;
 
 /** Why a link was refused; its message is shown to the user as text. */
 export class ShareLinkError extends Error {
@@ -73,27 +81,46 @@ export async function decodeShareHash(hash) {
   } catch {
     throw new ShareLinkError('the shared source is not UTF-8 text');
   }
-  if (CONTROL.test(source)) throw new ShareLinkError('the shared source holds control characters; GLSL is text');
+  for (const [pattern, what] of [[CONTROL, 'control characters'], [BIDI, 'bidirectional control characters']]) {
+    const found = pattern.exec(source);
+    if (!found) continue;
+    const code = found[0].codePointAt(0).toString(16).toUpperCase().padStart(4, '0');
+    const line = source.slice(0, found.index).split('\n').length;
+    throw new ShareLinkError(`the shared source holds ${what} (U+${code} on line ${line}); GLSL is text, and shown code must be the code compiled`);
+  }
   return source;
 }
 
-/** Inflates, reading chunk by chunk and giving up as soon as more than `limit` bytes came out. */
+/**
+ * Inflates `deflated` a slice at a time, reading what each slice gives before writing the
+ * next, and gives up as soon as more than `limit` bytes came out.
+ */
 async function inflateCapped(deflated, limit) {
-  const reader = new Blob([deflated]).stream().pipeThrough(new DecompressionStream('deflate-raw')).getReader();
+  const inflater = new DecompressionStream('deflate-raw');
+  const writer = inflater.writable.getWriter();
+  const reader = inflater.readable.getReader();
   const chunks = [];
   let length = 0;
-  try {
+  const drain = async () => {
     for (;;) {
       const { done, value } = await reader.read();
-      if (done) break;
+      if (done) return;
       length += value.length;
-      if (length > limit) {
-        reader.cancel().catch(() => {});
-        throw new ShareLinkError(`the shared source expands to over ${limit} bytes`);
-      }
+      if (length > limit) throw new ShareLinkError(`the shared source expands to over ${limit} bytes`);
       chunks.push(value);
     }
+  };
+  const feed = async () => {
+    for (let at = 0; at < deflated.length; at += INFLATE_SLICE_BYTES) {
+      await writer.write(deflated.subarray(at, at + INFLATE_SLICE_BYTES));
+    }
+    await writer.close();
+  };
+  try {
+    await Promise.all([drain(), feed()]);
   } catch (error) {
+    reader.cancel().catch(() => {});
+    writer.abort().catch(() => {});
     if (error instanceof ShareLinkError) throw error;
     throw new ShareLinkError('the link does not inflate (truncated or not made by this site)');
   }

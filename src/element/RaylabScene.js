@@ -1,5 +1,7 @@
-import { GLSL3, Matrix3, Matrix4, Vector2, Vector3, Vector4 } from 'three';
+import { GLSL3 } from 'three';
 import { Stage } from '../Stage.js';
+import { MAX_SCENE_SOURCE_CHARS } from '../limits.js';
+import { describeValue, toUniformValue } from '../uniformShapes.js';
 import { formatShaderError } from '../shaderErrors.js';
 import { applyStageKnobs, sceneInputs } from '../quality.js';
 import { NO_WEBGL2 } from '../messages.js';
@@ -8,6 +10,7 @@ import { sharedContext } from './SharedContext.js';
 import { loadDemo } from './demoLoader.js';
 import { SHADERTOY_ALIASES, SHADERTOY_ANIMATED, looksLikeShadertoy, shadertoyUniforms, wrapSource } from './shadertoy.js';
 import { parseCapture, parseDpr, parseMode, parseQuality } from './attributes.js';
+import { parseDecimal } from '../captureParams.js';
 
 const STYLE = `
 :host { display: inline-block; position: relative; width: 300px; height: 150px; overflow: hidden; background: #000; contain: content; }
@@ -24,38 +27,13 @@ canvas { display: block; width: 100%; height: 100%; touch-action: none; }
 [hidden] { display: none !important; }
 `;
 
+// Uniforms the runtime sets every frame: a value from the page would be overwritten.
+const RUNTIME_UNIFORMS = new Set(['resolution', 'time', 'mouse', 'frame', 'samples', 'iResolution', ...Object.keys(SHADERTOY_ALIASES), ...SHADERTOY_ANIMATED]);
+
+// A source that declares its own output (`out vec4 fragColor;`); [ \t]* keeps the scan linear.
+const OWN_OUTPUT = /^[ \t]*(layout[ \t]*\([^)\n]*\)\s*)?out\s+((highp|mediump|lowp)\s+)?vec4\s+\w+\s*;/m;
+
 const reducedMotion = () => globalThis.matchMedia?.('(prefers-reduced-motion: reduce)').matches ?? false;
-
-const UNIFORM_OBJECT = ['isVector2', 'isVector3', 'isVector4', 'isColor', 'isMatrix3', 'isMatrix4', 'isTexture', 'isQuaternion'];
-
-/**
- * A custom uniform's value as three wants it: a number or boolean as it is; an array of 2,
- * 3 or 4 numbers a vector, of 9 or 16 a matrix (column-major, as GLSL reads it), any other
- * length a float array; a three.js vector, colour, matrix or texture as it is. Anything
- * else is refused (null: three could not upload it and the frame would fail).
- */
-function toUniformValue(value, current) {
-  if (typeof value === 'number') return Number.isFinite(value) ? value : null;
-  if (typeof value === 'boolean') return value;
-  if (value && typeof value === 'object' && UNIFORM_OBJECT.some((flag) => value[flag])) return value;
-  if (!Array.isArray(value) && !ArrayBuffer.isView(value)) return null;
-  const numbers = Array.from(value);
-  if (numbers.length === 0 || !numbers.every((v) => typeof v === 'number' && Number.isFinite(v))) return null;
-  if (current && typeof current.fromArray === 'function' && current.toArray().length === numbers.length) return current.fromArray(numbers);
-  if (numbers.length === 2) return new Vector2().fromArray(numbers);
-  if (numbers.length === 3) return new Vector3().fromArray(numbers);
-  if (numbers.length === 4) return new Vector4().fromArray(numbers);
-  if (numbers.length === 9) return new Matrix3().fromArray(numbers);
-  if (numbers.length === 16) return new Matrix4().fromArray(numbers);
-  return numbers;
-}
-
-/** Whether two uniform values have the same shape (a vec3 stays a vec3). */
-function sameShape(a, b) {
-  if (a === undefined || a === null) return true;
-  const size = (v) => (typeof v === 'number' || typeof v === 'boolean' ? 1 : v.toArray ? v.toArray().length : v.isTexture ? 'texture' : v.length);
-  return size(a) === size(b);
-}
 
 /** A demo's uniforms, copied: two elements showing one demo must not share values. */
 function cloneUniforms(uniforms = {}) {
@@ -114,20 +92,12 @@ export class RaylabScene extends Base {
     this.loadToken = 0;
     this.asked = false; // play() was called: reduced motion no longer holds the scene still
     this.awaitSamples = null;
-    this.customUniforms = {};
-    const uniforms = new Proxy(this.customUniforms, {
-      set: (store, name, value) => {
-        const current = this.stage?.uniforms[name]?.value ?? store[name];
-        const converted = toUniformValue(value, current);
-        if (converted === null || !sameShape(current, converted)) {
-          console.warn(`raylab-scene: ignoring uniforms.${String(name)} = ${JSON.stringify(value)} (want a finite number, an array of numbers shaped like the uniform, or a three.js vector, colour, matrix or texture)`);
-          return true;
-        }
-        store[name] = converted;
-        this.stage?.setUniform(name, converted);
-        return true;
-      },
-      get: (store, name) => this.stage?.uniforms[name]?.value ?? store[name],
+    // Values by name, own keys only: `uniforms.__proto__ = …` is a name like any other.
+    this.customUniforms = new Map();
+    const uniforms = new Proxy(Object.create(null), {
+      set: (_, name, value) => (this.setCustomUniform(name, value), true),
+      get: (_, name) => (typeof name === 'string' ? this.customUniform(name) : undefined),
+      deleteProperty: (_, name) => (this.customUniforms.delete(name), true),
     });
     // A page may set properties on the element before the module defines it: take those
     // values over, then let the class's accessors handle them.
@@ -141,6 +111,43 @@ export class RaylabScene extends Base {
       if (!this.hasAttribute('demo') && !this.hasAttribute('src')) this.load();
     };
     this.childObserver = null;
+  }
+
+  /**
+   * `el.uniforms.name = value`: checked against the linked shader's active uniforms (name
+   * and type); before the shader links, kept and checked once it has.
+   */
+  setCustomUniform(name, value) {
+    const refuse = (why) => console.warn(`raylab-scene: ignoring uniforms.${String(name)} = ${describeValue(value)} (${why})`);
+    if (typeof name !== 'string') return refuse('not a uniform name');
+    if (RUNTIME_UNIFORMS.has(name)) return refuse('the runtime sets it every frame');
+    if (!this.stage || this.stage.fragmentShader === null) return void this.customUniforms.set(name, value);
+    const shape = this.stage.shapes.get(name);
+    if (!shape) {
+      // Kept for a shader that reads it (another quality preset, a reload), not drawn now.
+      this.customUniforms.set(name, value);
+      return refuse(`the shader has no active uniform ${name}; kept for one that has`);
+    }
+    const converted = toUniformValue(shape, value, this.customUniform(name));
+    if (converted === null) return refuse(`want a value for ${shape.glsl}${shape.array ? '[]' : ''} ${name}: numbers, an array of them, or a three.js object of that type`);
+    this.customUniforms.set(name, converted);
+    this.stage.setUniform(name, converted);
+  }
+
+  /** After a shader links: the values kept for it are checked against it, and set where they fit. */
+  applyCustomUniforms() {
+    if (!this.stage || this.stage.fragmentShader === null) return;
+    for (const [name, value] of [...this.customUniforms]) {
+      const shape = this.stage.shapes.get(name);
+      if (!shape) continue;
+      this.customUniforms.delete(name);
+      this.setCustomUniform(name, value);
+    }
+  }
+
+  customUniform(name) {
+    if (this.customUniforms.has(name)) return this.customUniforms.get(name);
+    return this.stage && Object.hasOwn(this.stage.uniforms, name) ? this.stage.uniforms[name].value : undefined;
   }
 
   // Properties mirror the attributes.
@@ -227,6 +234,7 @@ export class RaylabScene extends Base {
     else if (name === 'time' || name === 'frame' || name === 'mouse' || name === 'spp') {
       this.renewReady();
       this.applyCapture();
+      this.stage.invalidate(); // the new `ready` is for a frame drawn with the new setting
     } else if (name === 'dpr') {
       this.stage.maxPixelRatio = parseDpr(value);
       this.stage.invalidate();
@@ -275,19 +283,20 @@ export class RaylabScene extends Base {
       name = this.getAttribute('src');
       const response = await fetch(new URL(name, document.baseURI));
       if (!response.ok) throw new Error(`could not load ${name}: HTTP ${response.status}`);
-      source = await response.text();
+      source = await readCapped(response, name);
     } else {
       const script = this.querySelector('script[type="x-shader/x-fragment"]');
       if (!script) throw new Error('no shader: give demo="…", src="…" or a <script type="x-shader/x-fragment"> child');
       source = script.textContent;
       name = 'inline';
+      if (source.length > MAX_SCENE_SOURCE_CHARS) throw new Error(overCap(name, `${source.length} characters`));
     }
     // three writes `#version 300 es`; the author's line goes, the line count stays.
     source = source.replace(/^(\s*)#version[^\n]*/, '$1');
     const shadertoy = modeAttr === null ? looksLikeShadertoy(source) : modeAttr === 'shadertoy';
     // A source that declares its own output (`out vec4 fragColor;`) compiles as plain GLSL
     // ES 3.00; otherwise three maps gl_FragColor to one.
-    const ownOutput = !shadertoy && /^\s*(layout\s*\([^)]*\)\s*)?out\s+((highp|mediump|lowp)\s+)?vec4\s+\w+\s*;/m.test(source);
+    const ownOutput = !shadertoy && OWN_OUTPUT.test(source);
     // A glslify bundle names its own files; anything else is named here.
     const fragmentShader = source.includes('// glslify-files:') && !shadertoy ? source : wrapSource(source, name, shadertoy);
     return { name, fragmentShader, uniforms: {}, quality: null, shadertoy, glslVersion: ownOutput ? GLSL3 : null };
@@ -315,7 +324,7 @@ export class RaylabScene extends Base {
     this.stage = new Stage(this.canvas, {
       fragmentShader: inputs.fragmentShader,
       defines: inputs.defines,
-      uniforms: { ...scene.uniforms, ...toy?.uniforms, ...inputs.uniforms, ...this.wrappedCustomUniforms() },
+      uniforms: { ...scene.uniforms, ...toy?.uniforms, ...inputs.uniforms },
       accumulate: scene.accumulate ?? null,
       maxPixelRatio: parseDpr(this.getAttribute('dpr')),
       renderer: context.renderer,
@@ -333,6 +342,7 @@ export class RaylabScene extends Base {
       return;
     }
     if (table) applyStageKnobs(this.stage, table, state);
+    this.applyCustomUniforms();
     this.drawFailures = 0;
     this.motionQuery = globalThis.matchMedia?.('(prefers-reduced-motion: reduce)') ?? null;
     this.motionQuery?.addEventListener('change', this.onMotionChange);
@@ -343,10 +353,6 @@ export class RaylabScene extends Base {
     });
     this.applyCapture();
     context.add(this);
-  }
-
-  wrappedCustomUniforms() {
-    return Object.fromEntries(Object.entries(this.customUniforms).map(([name, value]) => [name, { value }]));
   }
 
   /** Recompiles with the current quality attribute (the clock and uniforms kept). */
@@ -371,7 +377,7 @@ export class RaylabScene extends Base {
       this.stage.invalidate();
     }
     const spp = parseCapture('spp', this.getAttribute('spp'));
-    if (this.stage.accumulator) this.stage.targetSamples = spp ?? 4096;
+    if (this.stage.accumulator) this.stage.setSampleTarget(spp);
     this.awaitSamples = spp;
     this.updatePlaying();
   }
@@ -410,6 +416,7 @@ export class RaylabScene extends Base {
     this.errors = errors;
     if (!failed) {
       if (this.status.classList.contains('error')) this.status.hidden = true;
+      this.applyCustomUniforms(); // a new shader linked (a rebuild, a restored context)
       return;
     }
     const log = errors.map(formatShaderError).join('\n\n');
@@ -453,6 +460,25 @@ export class RaylabScene extends Base {
 }
 
 function numberOrNull(raw) {
-  const value = raw === null || raw.trim() === '' ? NaN : Number(raw);
+  const value = parseDecimal(raw);
   return Number.isFinite(value) ? value : null;
+}
+
+const overCap = (name, size) => `${name} is ${size}; a scene source may have at most ${MAX_SCENE_SOURCE_CHARS} characters`;
+
+/** A response's text, read no further than the source cap (a UTF-8 character is at least a byte). */
+async function readCapped(response, name) {
+  if (!response.body) return '';
+  const reader = response.body.getReader();
+  const decoder = new TextDecoder();
+  let text = '';
+  for (;;) {
+    const { done, value } = await reader.read();
+    if (done) return text + decoder.decode();
+    text += decoder.decode(value, { stream: true });
+    if (text.length > MAX_SCENE_SOURCE_CHARS) {
+      reader.cancel().catch(() => {});
+      throw new Error(overCap(name, `over ${MAX_SCENE_SOURCE_CHARS} characters`));
+    }
+  }
 }

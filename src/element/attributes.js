@@ -2,14 +2,14 @@
  * Attribute values of <raylab-scene>, read leniently: a value that does not parse gives a
  * console warning and the default, never an exception.
  */
-import { CAPTURE_PARSERS } from '../captureParams.js';
+import { CAPTURE_PARSERS, parseDecimal } from '../captureParams.js';
 
 const warn = (message) => console.warn(`raylab-scene: ${message}`);
 
 /** `dpr`: a device-pixel-ratio cap, 0.25..4; default 2. */
 export function parseDpr(raw) {
   if (raw === null) return 2;
-  const value = raw.trim() === '' ? NaN : Number(raw);
+  const value = parseDecimal(raw);
   if (Number.isFinite(value) && value >= 0.25 && value <= 4) return value;
   warn(`ignoring dpr="${raw}" (want a number from 0.25 to 4); using 2`);
   return 2;

@@ -375,8 +375,11 @@ void main() { gl_FragColor = vec4(1.0); }
     await addScenes(page, ANIMATED.repeat(3));
     const frames = await page.evaluate(async () => {
       const scenes = [...document.querySelectorAll('raylab-scene')];
-      // A value three cannot upload for the program's uniform: its render throws.
+      // setUniform refuses a value that does not fit the linked uniform (a warning); one
+      // written past it, that three cannot upload, makes the render throw.
       scenes[1].stage.setUniform('resolution', null);
+      scenes[1].stage.uniforms.resolution.value = null;
+      scenes[1].stage.invalidate();
       const before = scenes.map((s) => s.stats().frames);
       await new Promise((r) => setTimeout(r, 600));
       return scenes.map((s, i) => s.stats().frames - before[i]);
@@ -390,6 +393,7 @@ void main() { gl_FragColor = vec4(1.0); }
       document.querySelectorAll('raylab-scene')[0].uniforms.resolution = null;
     });
     expect(log.warnings.some((w) => /ignoring uniforms\.resolution = null/.test(w))).toBe(true);
+    expect(log.warnings.some((w) => /ignoring resolution = null \(the shader declares vec2 resolution\)/.test(w))).toBe(true);
     await page.close();
   });
 

@@ -147,6 +147,24 @@ describe('share links', () => {
       /control characters/,
     );
   });
+
+  it.each([
+    ['\u0085', 'control characters (U+0085 on line 2)'],
+    ['\u009F', 'control characters (U+009F on line 2)'],
+    ['\u202A', 'bidirectional control characters (U+202A on line 2)'],
+    ['\u202E', 'bidirectional control characters (U+202E on line 2)'],
+    ['\u2066', 'bidirectional control characters (U+2066 on line 2)'],
+    ['\u2069', 'bidirectional control characters (U+2069 on line 2)'],
+    ['\u200F', 'bidirectional control characters (U+200F on line 2)'],
+  ])('refuses a link holding %j, the character and its line named', async (character, reason) => {
+    const hash = await encodeShareHash(`void main() {}\n// ok ${character}\n`);
+    await expect(decodeShareHash(hash)).rejects.toThrow(reason);
+  });
+
+  it('keeps ordinary Unicode in comments (accents, math, emoji)', async () => {
+    const source = '// café · ∂x/∂t ≤ 1 · 🌈\nvoid main() {}\n';
+    expect(await decodeShareHash(await encodeShareHash(source))).toBe(source);
+  });
 });
 
 describe('the chunk library under untrusted sources', () => {
