@@ -441,9 +441,11 @@ export class Stage {
   resize() {
     const [width, height] = this.bufferSize();
     if (this.shared) {
-      if (this.canvas.width !== width || this.canvas.height !== height) [this.canvas.width, this.canvas.height] = [width, height];
-      this.growSharedBuffer(width, height);
-      this.renderer.setViewport(0, 0, this.canvas.width, this.canvas.height);
+      const [fitWidth, fitHeight] = this.growSharedBuffer(width, height);
+      // Setting a canvas's size clears it, even to the same size.
+      if (this.canvas.width !== fitWidth) this.canvas.width = fitWidth;
+      if (this.canvas.height !== fitHeight) this.canvas.height = fitHeight;
+      this.renderer.setViewport(0, 0, fitWidth, fitHeight);
     } else if (this.canvas.width !== width || this.canvas.height !== height) this.renderer.setSize(width, height, false);
     this.uniforms.resolution.value.set(this.canvas.width, this.canvas.height);
   }
@@ -453,10 +455,12 @@ export class Stage {
    * budget (past it, to this frame's size alone). Where the browser gave a smaller buffer
    * than the canvas asks, the canvas shrinks to that buffer, so that canvas and buffer
    * pixels are one (browsers differ on which drawImage reads), and the frame fits in it.
+   * @returns {number[]} the frame's size within the buffer
    */
   growSharedBuffer(width, height) {
     const canvas = this.glCanvas;
     const gl = this.renderer.getContext();
+    if (gl.isContextLost()) return [width, height]; // a lost buffer measures 0×0
     const shrunk = () => gl.drawingBufferWidth < canvas.width || gl.drawingBufferHeight < canvas.height;
     if (shrunk()) this.renderer.setSize(gl.drawingBufferWidth, gl.drawingBufferHeight, false);
     if (canvas.width < width || canvas.height < height) {
@@ -465,10 +469,7 @@ export class Stage {
       this.renderer.setSize(w, h, false);
       if (shrunk()) this.renderer.setSize(gl.drawingBufferWidth, gl.drawingBufferHeight, false);
     }
-    // Setting a canvas's size clears it, even to the same size.
-    const [fitWidth, fitHeight] = [Math.min(width, canvas.width), Math.min(height, canvas.height)];
-    if (this.canvas.width !== fitWidth) this.canvas.width = fitWidth;
-    if (this.canvas.height !== fitHeight) this.canvas.height = fitHeight;
+    return [Math.min(width, canvas.width), Math.min(height, canvas.height)];
   }
 
   /** Copies the frame from the bottom-left corner of the shared drawing buffer onto the element's canvas. */
