@@ -1,5 +1,6 @@
-// CSG with the blog's two shapes: a box and a sphere (radius 1.25 x the box's half-size)
-// combined three ways, left to right: union, box minus sphere, intersection.
+// CSG of a box and a sphere (radius 1.25 x the box's half-size), the two shapes of Barradeau's
+// "ray marching (with THREE.js)", combined three ways, left to right: union, box minus sphere,
+// intersection.
 // The scene models only what it needs (SCENE_CLIP): rays are marched only where they cross
 // the shapes' box and the floor is hit, lit and shadowed analytically.
 // Drag to orbit. The scene does not read time, so it draws once and again only on input.
@@ -27,7 +28,7 @@ const vec3 SHAPES_HALF = vec3(SPACING + 1.0, 0.9, 1.0);
 // the shapes alone (the floor cannot shade a point above it), only where they pass within
 // reach of the penumbra; floor points far from every shape skip AO (it is exactly 1
 // there). 0: the whole scene, floor included, is marched from the eye for every ray (the
-// benchmark's baselines, the way the seed texts write it).
+// benchmark's baselines, as a plain raymarcher does).
 #ifndef SCENE_CLIP
 #define SCENE_CLIP 1
 #endif

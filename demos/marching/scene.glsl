@@ -48,7 +48,7 @@ float sceneSDF(vec3 p) {
 #undef RAYMARCH_MAX_DIST
 #define RAYMARCH_MAX_DIST 20.0
 
-// Sphere tracing: a low budget, as in the blog post.
+// Sphere tracing: a low budget, 24 steps, where grazing rays run out before they reach a surface.
 #undef RAYMARCH_MAX_STEPS
 #define RAYMARCH_MAX_STEPS 24
 #pragma glslify: raymarch = require('../../shaders/raymarch/raymarch.glsl', map = sceneSDF)

@@ -39,7 +39,7 @@ const vec3 SHAPES_HALF = vec3(3.42, 0.76, 2.40);
 // the shapes alone (the floor cannot shade a point above it), only where they pass within
 // reach of the penumbra; floor points far from every shape skip AO (it is exactly 1
 // there). 0: the whole scene, floor included, is marched from the eye for every ray (the
-// benchmark's baselines, the way the seed texts write it).
+// benchmark's baselines, as a plain raymarcher does).
 #ifndef SCENE_CLIP
 #define SCENE_CLIP 1
 #endif

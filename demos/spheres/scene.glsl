@@ -1,8 +1,8 @@
-// The chapter's raymarching walk in three panels, left to right:
+// A raymarching walk-through in three panels, left to right:
 // (a) one sphere seen from z = -3; (b) the sphere at (1, 1, 1), radius 0.5, repeated every
-// 2 units in x, y and z and seen from (1000, 1000, 1000), as the chapter does; (c) the same
-// field with the camera flying through it and the spheres pulsing in a wave along z.
-// Each is the chapter's loop (100 steps, a hit within 0.001), shaded with the normal, one
+// 2 units in x, y and z and seen from (1000, 1000, 1000), far out in the repeated field; (c) the
+// same field with the camera flying through it and the spheres pulsing in a wave along z.
+// Each is the plain loop (100 steps, a hit within 0.001), shaded with the normal, one
 // light and distance fog, so that the repetition reads as depth.
 uniform vec2 resolution;
 uniform float time;
@@ -29,7 +29,7 @@ float pulseRadius(vec3 cell) {
 
 float sceneSDF(vec3 p) {
   if (gPanel == 0) return sdSphere(p, 1.0);
-  // The sphere at (1, 1, 1) of the chapter, in every 2-unit cell.
+  // The sphere at (1, 1, 1), in every 2-unit cell.
   vec3 q = opRepeat(p - 1.0, vec3(CELL));
   if (gPanel == 1) return sdSphere(q, 0.5);
   // Spheres of different radii: a neighbour can be nearer than this cell's sphere, so the

@@ -1,9 +1,9 @@
 /*
-description: Intersection carrying a material id: returns the farther of vec2(distance, id) a and b
+description: Intersection carrying a material id: the farther of a and b, each vec2(distance, id)
 use: vec2 opIntersectionId(vec2 a, vec2 b)
 options: none
-exact: as opIntersection
-range: any a, b; the distance is exactly opIntersection's (measured at 5000 points)
+bound: as opIntersection (the same distance)
+range: any a, b
 source: https://iquilezles.org/articles/distfunctions/
 */
 vec2 opIntersectionId(vec2 a, vec2 b) {

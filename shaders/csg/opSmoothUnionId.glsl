@@ -1,9 +1,11 @@
 /*
-description: Smooth union carrying a material id: distance as opSmoothUnion; the id is mixed by the blend weight (0..1 from b to a), so ids that index colours blend across the seam
+description: Smooth union carrying a material id: the distance as opSmoothUnion, the id blended across the seam
 use: vec2 opSmoothUnionId(vec2 a, vec2 b, float k)
 options: none
-exact: as opSmoothUnion
-range: any finite a, b (vec2(distance, id)); k >= 0 (k = 0 gives opUnionId); the distance is exactly opSmoothUnion's and the id stays between the two (measured at 5000 points)
+bound: as opSmoothUnion (the same distance)
+returns: vec2(distance, id); the id is mixed by the blend weight (1 on a's side, 0 on b's), so it stays between
+  the two, and ids that index colours blend across the seam
+range: any finite a, b (each vec2(distance, id)); k >= 0 (k = 0 gives opUnionId)
 source: https://iquilezles.org/articles/smin/
 */
 vec2 opSmoothUnionId(vec2 a, vec2 b, float k) {

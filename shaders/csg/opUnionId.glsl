@@ -1,9 +1,9 @@
 /*
-description: Union carrying a material id: each argument is vec2(distance, id); returns the nearer one
+description: Union carrying a material id: the nearer of a and b, each vec2(distance, id)
 use: vec2 opUnionId(vec2 a, vec2 b)
 options: none
-exact: as opUnion
-range: any a, b; the distance is exactly opUnion's (measured at 5000 points)
+bound: as opUnion (the same distance)
+range: any a, b
 source: https://iquilezles.org/articles/distfunctions/
 */
 vec2 opUnionId(vec2 a, vec2 b) {

@@ -1,9 +1,11 @@
 /*
-description: Exponential smooth minimum (log-sum-exp, base 2); lies within k/8 below min(a, b), infinitely smooth, associative: smin(smin(a, b), c) = smin(a, smin(b, c)). No compact support: at |a - b| = k it still sits 0.0007 k below min
+description: Exponential smooth minimum (log-sum-exp, base 2): infinitely smooth and associative
 use: float sminExponential(float a, float b, float k)
 options: none
-exact: bound (never above min(a, b))
-range: any finite a, b; k >= 0 is the blend width in scene units (k <= 0 falls back to min). Written around min(a, b) so that exp2 never overflows. Measured at 10k (a, b, k), k from 1e-3 to 10: within 0.9 ulp of float64, never above min(a, b), at most k/8 below it (0.000703 k at |a - b| >= k), associative to 2 ulp, no NaN or Inf for k from 0 (denormals included) to 3e38 or a = b
+bound: never above min(a, b), at most k/8 below it; no compact support: at |a - b| = k it is still 0.0007 k
+  below min(a, b); associative: smin(smin(a, b), c) = smin(a, smin(b, c))
+range: any finite a, b; k >= 0 is the blend width in scene units (k <= 0 falls back to min); written around
+  min(a, b) so that exp2 never overflows: no NaN or Inf for any k from 0 to 3e38, nor for a = b
 source: https://iquilezles.org/articles/smin/
 */
 float sminExponential(float a, float b, float k) {

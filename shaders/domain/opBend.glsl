@@ -1,10 +1,14 @@
 /*
-description: Cheap bend in the xy plane: each slice of constant x turns by k * x radians; evaluate the shape at the result
+description: Cheap bend in the xy plane: the slice at x turns by k x radians; evaluate the shape at the result
 use: vec3 opBend(vec3 p, float k)
 options: none
-exact: no longer a bound: divide the shape's distance by 1 + |k| rmax, rmax the largest distance from the z axis of the shape and of the points evaluated. The often-quoted sqrt(1 + (k rmax)^2) is one column of the Jacobian, not its norm, and is not enough (measured at k rmax = 0.7: gradient 1.17 after dividing by it, 0.14 above the true distance)
-range: any finite p, k; the divisor holds within rmax of the z axis (measured at k rmax = 0.7: 1-Lipschitz, never above the true distance). Each slice's rotation is orthonormal to float32 rounding; its angle k x is as accurate as the GPU's sin and cos (see rotateZ)
-source: https://iquilezles.org/articles/distfunctions/; the divisor is the largest singular value of the Jacobian, I + k (-y, x) e_x^T in the slice
+bound: only once divided by 1 + |k| rmax; divide the shape's distance by it, rmax the largest distance from the
+  z axis of the shape and of the points evaluated. 1 + |k| rmax is the largest singular value of the Jacobian,
+  I + k (-y, x) e_x^T in the slice; the often-quoted sqrt(1 + (k rmax)^2) is one column of it, not its norm,
+  and is not enough
+range: any finite p, k; the divisor holds within rmax of the z axis. Each slice's rotation is orthonormal to
+  float32 rounding, its angle k x as accurate as the GPU's sin and cos (see rotateZ)
+source: https://iquilezles.org/articles/distfunctions/
 */
 vec3 opBend(vec3 p, float k) {
   // Rescaled as in rotateZ: the GPU's sin and cos may be off by 2^-11, a rotation must stay one.

@@ -1,9 +1,10 @@
 /*
-description: Elongation: stretches a shape by h on each axis, inserting straight pieces through its centre. Returns vec4(q, w): the shape's distance is sd(q) + w
+description: Elongation: stretches a shape by h on each axis, inserting straight pieces through its centre
 use: vec4 opElongate(vec3 p, vec3 h)
 options: none
-exact: keeps an exact SDF exact, inside and out
-range: any finite p; h >= 0. Measured on a sphere (against the rounded box it makes) at 10k points: within 2.8e-7 absolute
+exact: kept exact, inside and out (an exact SDF stays exact)
+returns: vec4(q, w): the elongated shape's distance is sd(q) + w
+range: any finite p; h >= 0
 source: https://iquilezles.org/articles/distfunctions/
 */
 vec4 opElongate(vec3 p, vec3 h) {

@@ -1,9 +1,10 @@
 /*
-description: Infinite repetition: the point folded into the cell of size s centred at the origin; evaluate the shape at the result. A component with s = 0 is not repeated (mod by 0 is undefined in GLSL and gives NaN on some GPUs)
+description: Infinite repetition: p folded into the cell of size s centred at the origin (cell index round(p / s))
 use: vec3 opRepeat(vec3 p, vec3 s)
 options: none
-exact: keeps an exact SDF when the shape is symmetric and fits within half a cell; otherwise evaluate the neighbouring cells too
-range: any finite p; s >= 0 componentwise. The cell index is round(p / s). Measured with a sphere in a (1, 1.3, 0.9) lattice against the nearest of its copies: within 8.1e-7 absolute for |p| <= 10; the fold costs up to 1.3 ulp of the largest |p_i| (7e-5 at |p| ~ 1e3, 1e-2 at 1e5), the float32 spacing of p itself
+exact: kept exact for a symmetric shape within half a cell; otherwise evaluate the neighbouring cells too
+range: any finite p; s >= 0 componentwise; a component with s = 0 is not repeated (mod by 0 is undefined in GLSL
+  and NaN on some GPUs); the folded point is as precise as p itself (about one float32 ulp of the largest |p_i|)
 source: https://iquilezles.org/articles/sdfrepetition/
 */
 vec3 opRepeat(vec3 p, vec3 s) {

@@ -1,9 +1,10 @@
 /*
-description: Limited repetition: like opRepeat, but only the cells with index in [-l, l] exist (2l + 1 copies per axis). A component with s = 0 is not repeated
+description: Limited repetition: as opRepeat, but only cells with index in [-l, l] exist (2l + 1 per axis)
 use: vec3 opRepeatLimited(vec3 p, vec3 s, vec3 l)
 options: none
-exact: keeps an exact SDF outside the block when the shape fits within half a cell
-range: any finite p; s >= 0; l >= 0, whole numbers. Measured with a sphere in a (1, 1.3, 0.9) lattice, l = (2, 1, 3), against the nearest copy at 10k points: within 5.1e-7 absolute; far from the origin as opRepeat
+exact: kept exact outside the block for a shape within half a cell
+range: any finite p; s >= 0, a component with s = 0 not repeated; l >= 0, whole numbers; far from the origin as
+  opRepeat
 source: https://iquilezles.org/articles/sdfrepetition/
 */
 vec3 opRepeatLimited(vec3 p, vec3 s, vec3 l) {

@@ -3,13 +3,13 @@ description: Rotation about the Y axis by angle a (radians, right-handed): rotat
 use: mat3 rotateY(float a)
 options: none
 exact: exact (rotations keep distances); to rotate a shape by a, evaluate it at rotateY(-a) * p
-range: any finite a; orthonormal at any angle (|R u|, R u . R v within 3.3e-7 relative, measured; 3.7e-4 before cos and sin were rescaled). The angle is as good as the GPU's sin and cos (GLSL ES 3.00 allows 2^-11 absolute in [-pi, pi]; SwiftShader's are off by 1.9e-4): rescaled, the angle error measured on SwiftShader is 1.1e-5 rad for |a| <= pi, 5.3e-4 to |a| = 1e4, 4.5e-3 to 1e5, and a point at distance r from the axis moves by r times that
+range: any finite a; orthonormal at any angle; the angle is as accurate as the GPU's sin and cos (GLSL ES 3.00
+  asks 2^-11 in [-pi, pi]; far angles are worse), and a point at distance r from the axis moves by r times the
+  angle's error
 source: https://en.wikipedia.org/wiki/Rotation_matrix
 */
 mat3 rotateY(float a) {
-  // GLSL ES 3.00 lets sin and cos each be off by 2^-11 (SwiftShader's are off by 1.9e-4), which
-  // scaled distances by up to 1 + 3.7e-4; rescaled to unit length, the matrix stays a rotation
-  // (by a slightly wrong angle) and distances are kept.
+  // Rescaled: sin and cos may be off by 2^-11; a unit (cos, sin) keeps the matrix a rotation.
   vec2 cs = normalize(vec2(cos(a), sin(a)));
   float c = cs.x;
   float s = cs.y;

@@ -1,9 +1,9 @@
 /*
-description: Encodes linear RGB for display with the sRGB transfer function (the piecewise curve, not a 2.2 power); the canvas shows gl_FragColor as it is
+description: Encodes linear RGB for display with the sRGB transfer function (the piecewise curve, not a 2.2 power)
 use: vec3 linearToSrgb(vec3 c)
 options: none
 exact: exact (IEC 61966-2-1)
-range: c >= 0; values above 1 are clamped
+range: c >= 0; values above 1 are clamped. The canvas shows gl_FragColor as it is: encode the final colour
 source: https://en.wikipedia.org/wiki/SRGB#Transformation
 */
 vec3 linearToSrgb(vec3 c) {

@@ -1,8 +1,8 @@
 /*
-description: A simple daylight sky for a view direction: a vertical gradient, a brighter horizon and a sun disc with glow (linear RGB)
+description: A simple daylight sky for a view direction: a vertical gradient, a brighter horizon, a sun disc with glow
 use: vec3 skyColor(vec3 rd, vec3 sunDir)
 options: none
-exact: n/a
+exact: n/a; linear RGB
 range: |rd| = 1, |sunDir| = 1
 source: after the sky of IQ's Shadertoy scenes (https://iquilezles.org/articles/outdoorslighting/)
 */

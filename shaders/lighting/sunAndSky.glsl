@@ -1,8 +1,9 @@
 /*
-description: Outdoor lighting of a surface point (linear RGB): a sun with its shadow factor, a sky dome weighted by the ambient occlusion and the normal's upness, a bounce from the ground, and a Blinn-Phong highlight
+description: Outdoor lighting of a surface point: sun and shadow, sky dome, ground bounce, Blinn-Phong highlight
 use: vec3 sunAndSky(vec3 albedo, vec3 n, vec3 rd, vec3 sunDir, float shadow, float ao)
 options: none
-exact: n/a
+exact: n/a; linear RGB. The sun is weighted by the shadow factor, the sky by the ambient occlusion and by how
+  far n faces up, the bounce from the ground by the occlusion and how far n faces down
 range: |n| = |rd| = |sunDir| = 1; shadow and ao in [0, 1]
 source: https://iquilezles.org/articles/outdoorslighting/
 */

@@ -1,9 +1,13 @@
 /*
-description: Fractal Brownian motion in 2D: octaves of a noise function summed at growing frequency (lacunarity) and shrinking amplitude (gain), each octave rotated by 37 degrees to hide the lattice; normalised by the total amplitude, so the range is the noise's own. The noise is bound at require time: #pragma glslify: fbm2D = require('../noise/fbm2D.glsl', noise = gradientNoise2D), with float noise(vec2) declared before the pragma
+description: Fractal Brownian motion in 2D: octaves of a noise at growing frequency and shrinking amplitude
 use: float fbm2D(vec2 p, int octaves, float lacunarity, float gain)
-options: NOISE_FBM_MAX_OCTAVES (16, the loop bound, so octaves may be a uniform)
-exact: n/a
-range: octaves in [0, NOISE_FBM_MAX_OCTAVES] (0 returns 0); lacunarity > 0; gain > 0; the range is the noise's (measured with gradientNoise2D at 20k points to |p| = 1e5, octaves 0 to 16). Cell indices pass 2^31 once |p| lacunarity^(octaves - 1) does (undefined in GLSL; finite on SwiftShader)
+  with float noise(vec2 p) bound at require time (noise = gradientNoise2D), declared before the pragma
+options:
+  - NOISE_FBM_MAX_OCTAVES: 16, the loop bound, so octaves may be a uniform
+exact: n/a; normalised by the total amplitude, so the range is the noise's own
+range: octaves in [0, NOISE_FBM_MAX_OCTAVES] (0 returns 0); lacunarity > 0, the frequency factor per octave;
+  gain > 0, the amplitude factor. Cell indices pass 2^31 once |p| lacunarity^(octaves - 1) does (undefined in
+  GLSL)
 source: https://iquilezles.org/articles/fbm/
 */
 #ifndef NOISE_FBM_MAX_OCTAVES
@@ -11,6 +15,7 @@ source: https://iquilezles.org/articles/fbm/
 #endif
 
 float fbm2D(vec2 p, int octaves, float lacunarity, float gain) {
+  // A rotation by 37 degrees, so that successive octaves do not share lattice axes.
   const mat2 turn = mat2(0.79863551, 0.60181502, -0.60181502, 0.79863551);
   float sum = 0.0;
   float amplitude = 1.0;

@@ -1,9 +1,13 @@
 /*
-description: Fractal Brownian motion in 3D: octaves of a noise function summed at growing frequency (lacunarity) and shrinking amplitude (gain), each octave rotated to hide the lattice; normalised by the total amplitude, so the range is the noise's own. The noise is bound at require time (noise = gradientNoise3D), with float noise(vec3) declared before the pragma
+description: Fractal Brownian motion in 3D: octaves of a noise at growing frequency and shrinking amplitude
 use: float fbm3D(vec3 p, int octaves, float lacunarity, float gain)
-options: NOISE_FBM_MAX_OCTAVES (16, the loop bound, so octaves may be a uniform)
-exact: n/a
-range: octaves in [0, NOISE_FBM_MAX_OCTAVES] (0 returns 0); lacunarity > 0; gain > 0; the range is the noise's (measured with gradientNoise3D at 20k points to |p| = 1e5, octaves 0 to 16). Cell indices pass 2^31 once |p| lacunarity^(octaves - 1) does (undefined in GLSL; finite on SwiftShader)
+  with float noise(vec3 p) bound at require time (noise = gradientNoise3D), declared before the pragma
+options:
+  - NOISE_FBM_MAX_OCTAVES: 16, the loop bound, so octaves may be a uniform
+exact: n/a; normalised by the total amplitude, so the range is the noise's own
+range: octaves in [0, NOISE_FBM_MAX_OCTAVES] (0 returns 0); lacunarity > 0, the frequency factor per octave;
+  gain > 0, the amplitude factor. Cell indices pass 2^31 once |p| lacunarity^(octaves - 1) does (undefined in
+  GLSL)
 source: https://iquilezles.org/articles/fbm/
 */
 #ifndef NOISE_FBM_MAX_OCTAVES

@@ -1,17 +1,16 @@
 /*
-description: 2D gradient (Perlin-style) noise: a random unit gradient per lattice point (pcg3d of the cell index), blended with the quintic fade; zero on the lattice, C2 continuous
+description: 2D gradient noise: a unit gradient per lattice point (pcg3d), quintic fade; zero on the lattice, C2
 use: float gradientNoise2D(vec2 p)
 options: none
 exact: n/a; output in [-0.7072, 0.7072] (sqrt(2)/2, the bound for unit gradients)
-range: |p| < 2^31 (cell indices are int); detail within a cell is lost beyond |p| ~ 1e5 (float32 fraction). Measured at 40k points to |p| = 1e6 and across cell edges at 1e3 to 1e6: within 8.7e-6 of float64 (9.3e-5 before the gradient was rescaled), continuous, inside the bound
+range: |p| < 2^31 (cell indices are int); detail within a cell is lost beyond |p| ~ 1e5 (the float32 fraction)
 source: Perlin, "Improving noise", SIGGRAPH 2002; https://iquilezles.org/articles/gradientnoise/
 */
 #pragma glslify: pcg3d = require('./pcg3d.glsl')
 
 vec2 gradientNoise2DGradient(ivec2 i) {
   float angle = float(pcg3d(uvec3(i, 1)).x) * (6.28318530718 / 4294967296.0);
-  // Rescaled to unit length: GLSL ES lets sin and cos be off by 2^-11 (SwiftShader's are off by
-  // 1.9e-4), and a longer gradient would break the documented bound.
+  // Rescaled: sin and cos may be off by 2^-11, and a longer gradient would break the bound.
   return normalize(vec2(cos(angle), sin(angle)));
 }
 

@@ -1,9 +1,9 @@
 /*
-description: 3D gradient (Perlin-style) noise: a random unit gradient per lattice point (pcg3d of the cell index, uniform on the sphere), blended with the quintic fade; zero on the lattice, C2 continuous
+description: 3D gradient noise: a unit gradient per lattice point (pcg3d, uniform on the sphere), quintic fade; C2
 use: float gradientNoise3D(vec3 p)
 options: none
-exact: n/a; output in [-0.8661, 0.8661] (sqrt(3)/2, the bound for unit gradients)
-range: |p| < 2^31 (cell indices are int); detail within a cell is lost beyond |p| ~ 1e5 (float32 fraction). Measured at 40k points to |p| = 1e6 and across cell edges at 1e3 to 1e6: within 7.7e-6 of float64 (8.7e-5 before the gradient was rescaled), continuous, inside the bound
+exact: n/a; output in [-0.8661, 0.8661] (sqrt(3)/2, the bound for unit gradients); zero on the lattice
+range: |p| < 2^31 (cell indices are int); detail within a cell is lost beyond |p| ~ 1e5 (the float32 fraction)
 source: Perlin, "Improving noise", SIGGRAPH 2002; https://iquilezles.org/articles/gradientnoise/
 */
 #pragma glslify: pcg3d = require('./pcg3d.glsl')
@@ -13,8 +13,7 @@ vec3 gradientNoise3DGradient(ivec3 i) {
   float z = float(h.x) * (2.0 / 4294967295.0) - 1.0;
   float angle = float(h.y) * (6.28318530718 / 4294967296.0);
   float r = sqrt(max(1.0 - z * z, 0.0));
-  // Rescaled to unit length: GLSL ES lets sin and cos be off by 2^-11 (SwiftShader's are off by
-  // 1.9e-4), and a longer gradient would break the documented bound.
+  // Rescaled: sin and cos may be off by 2^-11, and a longer gradient would break the bound.
   return vec3(r * normalize(vec2(cos(angle), sin(angle))), z);
 }
 

@@ -1,9 +1,9 @@
 /*
-description: Hash of a vec3 to a float in [0, 1), from the float's bits through pcg3d: distinct inputs give independent values at any magnitude (no sin, no fract of large products)
+description: Hash of a vec3 to a float in [0, 1) from the floats' bits through pcg3d (no sin, any magnitude)
 use: float hash13(vec3 p)
 options: none
-exact: n/a
-range: any finite p; -0.0 hashes as +0.0; output in [0, 1) in steps of 2^-24. Measured on 256 x 256 lattices at offsets 0, 1e3, 1e5, 1e6: 99.8% distinct (the birthday bound for 2^24 values), 64-bin chi-square p >= 0.34, bit-exact against a JavaScript reference
+exact: n/a; distinct inputs give independent values at any magnitude (no fract of large products)
+range: any finite p; -0.0 hashes as +0.0; output in [0, 1) in steps of 2^-24
 source: Jarzynski and Olano, "Hash Functions for GPU Rendering", JCGT 9(3), 2020
 */
 #pragma glslify: pcg3d = require('./pcg3d.glsl')

@@ -1,9 +1,9 @@
 /*
-description: Hash of a vec3 to a vec3 in [0, 1)^3, from the float's bits through pcg3d
+description: Hash of a vec3 to a vec3 in [0, 1)^3 from the floats' bits through pcg3d
 use: vec3 hash33(vec3 p)
 options: none
 exact: n/a
-range: any finite p; -0.0 hashes as +0.0; each output in [0, 1) in steps of 2^-24. Measured on 256 x 256 lattices at offsets 0, 1e3, 1e5, 1e6: 99.8% distinct per component, 64-bin chi-square p >= 0.098, bit-exact against a JavaScript reference
+range: any finite p; -0.0 hashes as +0.0; each output in [0, 1) in steps of 2^-24
 source: Jarzynski and Olano, "Hash Functions for GPU Rendering", JCGT 9(3), 2020
 */
 #pragma glslify: pcg3d = require('./pcg3d.glsl')

@@ -1,9 +1,9 @@
 /*
-description: Integer hash of three 32-bit words to three well-mixed words (PCG-style, no sin, no float precision limits)
+description: Integer hash of three 32-bit words to three well-mixed words (PCG-style, no sin, no float limits)
 use: uvec3 pcg3d(uvec3 v)
 options: none
 exact: n/a
-range: any uvec3; negative lattice coordinates hash as uvec3(ivec3(...)). Measured on 256 x 256 lattices at offsets 0, 1e3, 1e5, 1e6: 100% distinct words, 64-bin chi-square p >= 0.044 on each component, bit-exact against a JavaScript reference
+range: any uvec3; hash negative lattice coordinates as uvec3(ivec3(...))
 source: Jarzynski and Olano, "Hash Functions for GPU Rendering", JCGT 9(3), 2020
 */
 uvec3 pcg3d(uvec3 v) {

@@ -1,9 +1,10 @@
 /*
-description: 2D value noise: random values on the integer lattice (pcg3d of the cell index), blended with the quintic fade; C2 continuous
+description: 2D value noise: random values on the integer lattice (pcg3d of the cell), quintic fade; C2
 use: float valueNoise2D(vec2 p)
 options: none
 exact: n/a; output in [0, 1]
-range: |p| < 2^31 (cell indices are int); float32 resolves the fraction to 2^-23 |p|, so detail finer than a cell is lost beyond |p| ~ 1e5. Measured at 40k points to |p| = 1e6 and across cell edges at 1e3 to 1e6: within 8.1e-7 of float64, continuous, inside [0, 1]
+range: |p| < 2^31 (cell indices are int); float32 resolves the fraction to 2^-23 |p|, so detail within a cell is
+  lost beyond |p| ~ 1e5
 source: https://iquilezles.org/articles/morenoise/
 */
 #pragma glslify: pcg3d = require('./pcg3d.glsl')

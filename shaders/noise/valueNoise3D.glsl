@@ -1,9 +1,9 @@
 /*
-description: 3D value noise: random values on the integer lattice (pcg3d of the cell index), blended with the quintic fade; C2 continuous
+description: 3D value noise: random values on the integer lattice (pcg3d of the cell), quintic fade; C2
 use: float valueNoise3D(vec3 p)
 options: none
 exact: n/a; output in [0, 1]
-range: |p| < 2^31 (cell indices are int); detail within a cell is lost beyond |p| ~ 1e5 (float32 fraction). Measured at 40k points to |p| = 1e6 and across cell edges at 1e3 to 1e6: within 7e-7 of float64, continuous, inside [0, 1]
+range: |p| < 2^31 (cell indices are int); detail within a cell is lost beyond |p| ~ 1e5 (the float32 fraction)
 source: https://iquilezles.org/articles/morenoise/
 */
 #pragma glslify: pcg3d = require('./pcg3d.glsl')

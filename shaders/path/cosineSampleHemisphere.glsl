@@ -1,10 +1,11 @@
 /*
-description: A direction on the hemisphere around the unit normal n, cosine-weighted (pdf = cos(theta) / pi), from two uniform numbers u in [0, 1)^2 (Malley's method: a uniform disc point lifted to the hemisphere)
+description: A cosine-weighted direction (pdf cos(theta) / pi) on the hemisphere around n, from u in [0, 1)^2
 use: vec3 cosineSampleHemisphere(vec3 n, vec2 u)
 options: none
 exact: n/a; returns a unit vector with dot(result, n) >= 0
-range: |n| = 1; u in [0, 1)^2
-source: Pharr, Jakob and Humphreys, Physically Based Rendering, 3rd ed., section 13.6.3
+range: |n| = 1; u in [0, 1)^2, two uniform numbers
+source: Pharr, Jakob and Humphreys, Physically Based Rendering, 3rd ed., section 13.6.3 (Malley's method: a
+  uniform disc point lifted to the hemisphere)
 */
 #pragma glslify: orthonormalBasis = require('./orthonormalBasis.glsl')
 

@@ -1,8 +1,9 @@
 /*
-description: An orthonormal basis around a unit vector n, branchless and without the singularity of cross products with a fixed axis: columns (tangent, bitangent, n)
+description: An orthonormal basis (tangent, bitangent, n) around a unit vector n, branchless
 use: mat3 orthonormalBasis(vec3 n)
 options: none
-exact: exact up to float32 rounding (the columns are unit and orthogonal to ~1e-7)
+exact: exact up to float32 rounding (the columns are unit and orthogonal to ~1e-7); no singular direction,
+  unlike cross products with a fixed axis
 range: |n| = 1
 source: Duff et al., "Building an Orthonormal Basis, Revisited", JCGT 6(1), 2017
 */

@@ -1,11 +1,21 @@
 /*
-description: Monte Carlo path tracing of one camera ray (unidirectional, Kajiya's rendering equation): diffuse surfaces sample the cosine-weighted hemisphere and, with next-event estimation, also sample the light directly (a shadow ray per diffuse hit; emission that such a light shows to the next bounce is then not counted again); mirrors reflect; glass reflects or refracts by Schlick's Fresnel; Russian roulette ends paths after a few bounces without bias. The scene is bound at require time, four functions declared before the pragma: #pragma glslify: pathTrace = require('../path/pathTrace.glsl', intersect = sceneIntersect, material = sceneMaterial, environment = sceneEnvironment, sampleLight = sceneSampleLight), where float sceneIntersect(vec3 ro, vec3 rd, out vec3 n, out int id) gives the nearest t > 0 (or -1) with the geometric normal; void sceneMaterial(int id, vec3 p, out vec3 albedo, out vec3 emission, out int kind) gives kind 0 diffuse, 1 mirror, 2 glass, emission leaving the side n points to; vec3 sceneEnvironment(vec3 rd) the radiance of rays that escape; vec3 sceneSampleLight(vec3 p, vec2 u, out vec3 wi, out float dist, out int lightId) a light sample seen from p as radiance / solid-angle pdf (zero and lightId = -1 when the scene has no light to sample)
+description: Monte Carlo path tracing of one camera ray: diffuse, mirror and glass, next-event estimation
 use: vec3 pathTrace(vec3 ro, vec3 rd, inout uint rng)
-options: PATH_MAX_BOUNCES (8), PATH_RR_START (3, bounces before Russian roulette), PATH_NEE (1: next-event estimation; 0: plain paths, emission found by chance), PATH_IOR (1.5, the glass's index of refraction)
+  with four scene functions bound at require time (intersect = sceneIntersect, ..., ../README.md):
+  float intersect(vec3 ro, vec3 rd, out vec3 n, out int id): nearest t > 0 (or -1), geometric normal
+  void material(int id, vec3 p, out vec3 albedo, out vec3 emission, out int kind): 0 diffuse, 1 mirror, 2 glass
+  vec3 environment(vec3 rd): the radiance of rays that escape
+  vec3 sampleLight(vec3 p, vec2 u, out vec3 wi, out float dist, out int lightId): radiance / solid-angle pdf
+options:
+  - PATH_MAX_BOUNCES: 8, bounces before a path is cut
+  - PATH_RR_START: 3, bounces before Russian roulette
+  - PATH_NEE: 1, next-event estimation (0: plain paths, emission found by chance)
+  - PATH_IOR: 1.5, the glass's index of refraction
 exact: unbiased but for the bounce limit (paths longer than PATH_MAX_BOUNCES are cut) and float32 rounding
 returns: the radiance estimate of one sample (linear)
 range: |rd| = 1; rng from randomSeed
-source: Kajiya, "The Rendering Equation", SIGGRAPH 1986; Pharr, Jakob and Humphreys, Physically Based Rendering, 3rd ed., ch. 14
+source: Kajiya, "The Rendering Equation", SIGGRAPH 1986; Pharr, Jakob and Humphreys, Physically Based Rendering,
+  3rd ed., ch. 14
 */
 #pragma glslify: cosineSampleHemisphere = require('./cosineSampleHemisphere.glsl')
 #pragma glslify: random01 = require('./random01.glsl')

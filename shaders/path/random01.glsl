@@ -1,10 +1,11 @@
 /*
-description: The next uniform random number in [0, 1) from a 32-bit state (a PCG step: linear congruential state, permuted output), advancing the state
+description: The next uniform random number in [0, 1) from a 32-bit state (a PCG step), advancing the state
 use: float random01(inout uint state)
 options: none
 exact: n/a; 24-bit resolution (steps of 2^-24), period 2^32 per state
 range: any state (seed it with randomSeed)
-source: O'Neill, "PCG: A Family of Simple Fast Space-Efficient Statistically Good Algorithms for Random Number Generation", 2014 (the RXS-M-XS output)
+source: O'Neill, "PCG: A Family of Simple Fast Space-Efficient Statistically Good Algorithms for Random Number
+  Generation", 2014 (a linear congruential state, the RXS-M-XS output permutation)
 */
 float random01(inout uint state) {
   state = state * 747796405u + 2891336453u;

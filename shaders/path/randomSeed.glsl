@@ -1,8 +1,8 @@
 /*
-description: A random-number state for one pixel and one sample index (the frame's sample count), so that every pixel and every frame draws different numbers; advance it with random01
+description: A random-number state for one pixel and one sample index; advance it with random01
 use: uint randomSeed(uvec2 pixel, uint index)
 options: none
-exact: n/a
+exact: n/a; every pixel and every sample index (the frame's sample count) draws different numbers
 range: any pixel, any index
 source: Jarzynski and Olano, "Hash Functions for GPU Rendering", JCGT 9(3), 2020 (pcg3d)
 */

@@ -1,7 +1,10 @@
 /*
-description: Ambient occlusion from a few scene samples along the normal: how much nearer the scene is than the sample height. Scene bound at require time (map = sceneSDF)
+description: Ambient occlusion from a few scene samples along the normal: how much nearer the scene is than each
 use: float calcAO(vec3 p, vec3 n)
-options: RAYMARCH_AO_SAMPLES (5), RAYMARCH_AO_DISTANCE (0.12, the farthest sample from the surface)
+  with float map(vec3 p) bound at require time (map = sceneSDF)
+options:
+  - RAYMARCH_AO_SAMPLES: 5, samples along the normal
+  - RAYMARCH_AO_DISTANCE: 0.12, the farthest sample from the surface
 exact: n/a; 0 fully occluded, 1 open
 range: |n| = 1; p on the surface
 source: https://iquilezles.org/articles/nvscene2008/rwwtt.pdf (ambient occlusion, section 4.2)

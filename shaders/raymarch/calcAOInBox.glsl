@@ -1,8 +1,13 @@
 /*
-description: Ambient occlusion (calcAO) of a scene made of a floor and shapes that all lie inside an axis-aligned box: at a floor point farther than twice the AO's reach from the box it is 1 without a sample, since every sample there sees the floor alone; elsewhere calcAO. The whole scene, floor included, is bound at require time (map = sceneSDF); calcAO's RAYMARCH_AO_SAMPLES applies; raymarchOnFloor's and softShadowInBox's companion
+description: calcAO of a floor and shapes in a box: 1 without a sample on the floor far enough from the box
 use: float calcAOInBox(vec3 p, vec3 n, bool onFloor, vec3 boxCentre, vec3 boxHalf)
-options: RAYMARCH_AO_DISTANCE (0.12, as calcAO: its farthest sample from the surface, which sets how far from the box the floor needs no samples)
-exact: as calcAO: a sample at height h above a floor point at least 2 (RAYMARCH_AO_DISTANCE + 0.01) from the box is at least h from every shape, so it sees the floor's distance h and adds no occlusion; needs every shape inside the box and n the floor's normal where onFloor
+  with float map(vec3 p), the whole scene, floor included, bound at require time (map = sceneSDF)
+options:
+  - RAYMARCH_AO_SAMPLES: as calcAO, samples along the normal
+  - RAYMARCH_AO_DISTANCE: 0.12, as calcAO; it sets how far from the box the floor needs no samples
+exact: as calcAO: on the floor at least 2 (RAYMARCH_AO_DISTANCE + 0.01) from the box every sample sees the floor
+  alone and adds no occlusion (README.md); needs every shape inside the box and n the floor's normal where
+  onFloor
 range: as calcAO; boxHalf > 0
 source: https://iquilezles.org/articles/nvscene2008/rwwtt.pdf (the occlusion estimate); the box bound is our own
 */

@@ -1,9 +1,13 @@
 /*
-description: Surface normal from the scene distance by the tetrahedron technique (four samples instead of six central differences). Scene bound at require time (map = sceneSDF). Pass h proportional to the hit distance (say 0.0005 * t) so that the samples stay resolvable far from the camera
+description: Surface normal from the scene distance by the tetrahedron technique (four samples, not six)
 use: vec3 calcNormal(vec3 p, float h)
-options: RAYMARCH_NORMAL_EPSILON (0.0005: not read here; the factor callers are expected to scale with the hit distance, h = RAYMARCH_NORMAL_EPSILON * t, so presets can set it)
+  with float map(vec3 p) bound at require time (map = sceneSDF)
+options:
+  - RAYMARCH_NORMAL_EPSILON: 0.0005, not read here: callers pass h = RAYMARCH_NORMAL_EPSILON * t, so presets can set it
 exact: n/a (a gradient estimate; error O(h^2) on smooth surfaces)
-range: h > 0 and, far from the origin, h >= ~1.5e-5 |p| as well (the samples must differ in float32); returns (0, 1, 0) where the gradient vanishes. Measured (test/NUMERICS.md): at t ~ 1e4 a fixed h = 0.001 errs by 11.1 degrees, h = 5e-4 t by 0.049 degrees
+range: h > 0, proportional to the hit distance (RAYMARCH_NORMAL_EPSILON * t) so that the samples stay resolvable
+  far from the camera, and, far from the origin, h >= ~1.5e-5 |p| as well (the samples must differ in float32);
+  returns (0, 1, 0) where the gradient vanishes
 source: https://iquilezles.org/articles/normalsSDF/
 */
 #ifndef RAYMARCH_NORMAL_EPSILON

@@ -1,8 +1,8 @@
 /*
-description: Primary ray direction through a pixel for a pinhole camera with a vertical field of view (degrees), square pixels, the image centred
+description: Primary ray direction through a pixel for a pinhole camera with a vertical field of view in degrees
 use: vec3 cameraRay(mat3 camera, vec2 fragCoord, vec2 resolution, float fovY)
 options: none
-exact: n/a; returns a unit vector
+exact: n/a; returns a unit vector; square pixels, the image centred
 range: camera from lookAt; resolution > 0; fovY is clamped to [0.001, 179] degrees
 source: https://www.scratchapixel.com/lessons/3d-basic-rendering/ray-tracing-generating-camera-rays/
 */

@@ -1,10 +1,15 @@
 /*
-description: Debug views of a sphere-traced pixel, applied to the final display colour and chosen at compile time: steps per pixel as a heat ramp with a legend bar along the bottom (0 at the left, RAYMARCH_VIEW_MAX_STEPS at the right), pixels that ran out of steps (magenta over the darkened image), normals, or depth; RAYMARCH_VIEW 5 writes raw numbers for read-back (steps, status, t). With RAYMARCH_VIEW 0 it returns the colour unchanged and compiles to nothing
+description: Debug views of a sphere-traced pixel (steps, misses, normals, depth, raw), chosen at compile time
 use: vec3 debugView(vec3 colour, vec4 hit, vec3 normal, vec2 fragCoord, vec2 resolution)
-options: RAYMARCH_VIEW (0 off, 1 steps, 2 misses, 3 normals, 4 depth, 5 raw), RAYMARCH_VIEW_MAX_STEPS (RAYMARCH_MAX_STEPS or 128, the top of the heat scale), RAYMARCH_VIEW_MAX_DEPTH (RAYMARCH_MAX_DIST or 100.0, black in the depth view, which is logarithmic)
-exact: n/a
+options:
+  - RAYMARCH_VIEW: 0, the view: 0 off, 1 steps, 2 misses, 3 normals, 4 depth, 5 raw (README.md)
+  - RAYMARCH_VIEW_MAX_STEPS: RAYMARCH_MAX_STEPS or 128, the top of the heat scale
+  - RAYMARCH_VIEW_MAX_DEPTH: RAYMARCH_MAX_DIST or 100.0, black in the depth view (logarithmic)
+exact: n/a; applied to the final display colour; with RAYMARCH_VIEW 0 it returns the colour unchanged and
+  compiles to nothing
 range: hit as returned by raymarch (t, steps, status, d); normal unit, or anything on a miss
-source: raylab (a plain five-colour ramp); the views follow the debug modes of IQ's raymarching articles, https://iquilezles.org/articles/raymarchingdf/
+source: raylab (a plain five-colour ramp); the views follow the debug modes of IQ's raymarching articles,
+  https://iquilezles.org/articles/raymarchingdf/
 */
 #ifndef RAYMARCH_VIEW
 #define RAYMARCH_VIEW 0

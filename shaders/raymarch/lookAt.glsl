@@ -1,9 +1,10 @@
 /*
-description: Look-at camera basis: a matrix whose columns are the camera's right, up and forward axes (world space), with a roll about the forward axis
+description: Look-at camera basis: columns right, up and forward (world space), with a roll about forward
 use: mat3 lookAt(vec3 eye, vec3 target, float roll)
 options: none
 exact: n/a
-range: any finite eye, target; eye == target looks down -z, and looking straight up or down picks a stable right axis instead of NaN
+range: any finite eye, target; eye == target looks down -z, and looking straight up or down picks a stable right
+  axis instead of NaN
 source: https://iquilezles.org/articles/noacos/ (camera setup as in IQ's Shadertoy scenes)
 */
 mat3 lookAt(vec3 eye, vec3 target, float roll) {

@@ -1,8 +1,9 @@
 /*
-description: Eye position on a sphere around a target: azimuth about +y (0 looks down -z toward the target, positive turns counter-clockwise seen from above) and elevation above the horizontal plane, in radians
+description: Eye position on a sphere around a target, from azimuth about +y and elevation, in radians
 use: vec3 orbitEye(vec3 target, float distance, float azimuth, float elevation)
 options: none
-exact: n/a
+exact: n/a; azimuth 0 puts the eye on +z of the target, looking down -z toward it; positive azimuth turns
+  counter-clockwise seen from above; elevation is above the horizontal plane
 range: distance >= 0; elevation in (-pi/2, pi/2) keeps lookAt's up axis well defined (it copes at the poles too)
 source: spherical coordinates, https://en.wikipedia.org/wiki/Spherical_coordinate_system
 */

@@ -1,10 +1,22 @@
 /*
-description: Sphere tracing along a ray from RAYMARCH_MIN_DIST to RAYMARCH_MAX_DIST: raymarchSpan.glsl over that span, where the hit test, over-relaxation (fixed or automatic omega) and every step knob are described. The scene is bound at require time: #pragma glslify: raymarch = require('../raymarch/raymarch.glsl', map = sceneSDF), with float sceneSDF(vec3 p) declared before the pragma (and mapRunnerUp = sceneRunnerUp with RAYMARCH_RUNNER_UP, see raymarchSpan). Each knob is a macro: a literal (a preset; the compiler folds it) or the name of a uniform the page declares (a live knob)
+description: Sphere tracing from RAYMARCH_MIN_DIST to RAYMARCH_MAX_DIST: raymarchSpan over that span
 use: vec4 raymarch(vec3 ro, vec3 rd)
-options: RAYMARCH_MAX_DIST (100.0), RAYMARCH_MIN_DIST (0.0); and raymarchSpan's: RAYMARCH_MAX_STEPS, RAYMARCH_STEPS, RAYMARCH_HIT_EPSILON, RAYMARCH_RELATIVE_EPSILON, RAYMARCH_OMEGA, RAYMARCH_AUTO_OMEGA, RAYMARCH_HIT_SECANT, RAYMARCH_RUNNER_UP
-exact: as raymarchSpan: needs map to be a distance bound; no surface is skipped that plain sphere tracing finds
-returns: vec4(t, steps taken, status, last distance); status 1 hit, 0 passed RAYMARCH_MAX_DIST (a miss), -1 ran out of steps
-range: |rd| = 1; ro finite; see raymarchSpan for far scenes and grazing rays
+  with float map(vec3 p) bound at require time (map = sceneSDF), and mapRunnerUp as for raymarchSpan
+options:
+  - RAYMARCH_MAX_DIST: 100.0, where a ray ends as a miss
+  - RAYMARCH_MIN_DIST: 0.0, where the march starts
+  - RAYMARCH_MAX_STEPS: as raymarchSpan, the loop bound
+  - RAYMARCH_STEPS: as raymarchSpan, the steps allowed
+  - RAYMARCH_HIT_EPSILON: as raymarchSpan, the hit test
+  - RAYMARCH_RELATIVE_EPSILON: as raymarchSpan, the hit test scaled by t
+  - RAYMARCH_OMEGA: as raymarchSpan, over-relaxation
+  - RAYMARCH_AUTO_OMEGA: as raymarchSpan, omega from the slope
+  - RAYMARCH_HIT_SECANT: as raymarchSpan, the hit refined along the slope
+  - RAYMARCH_RUNNER_UP: as raymarchSpan, relaxed steps capped by the runner-up
+exact: as raymarchSpan (needs map to be a distance bound)
+returns: vec4(t, steps taken, status, last distance); status 1 hit, 0 passed RAYMARCH_MAX_DIST (a miss), -1 ran
+  out of steps
+range: |rd| = 1; ro finite; far scenes and grazing rays as raymarchSpan
 source: Hart, "Sphere tracing", The Visual Computer 12 (1996); see raymarchSpan.glsl
 */
 #ifndef RAYMARCH_MAX_DIST

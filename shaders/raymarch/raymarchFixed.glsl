@@ -1,9 +1,15 @@
 /*
-description: Fixed-step ray marching: steps a constant length until the scene distance drops below zero, then bisects the last step for the surface. Slower than sphere tracing, but it does not lose rays that graze a silhouette, and it works for fields that are not distance bounds. Scene bound at require time as for raymarch (map = sceneSDF)
+description: Fixed-step ray marching: constant steps until the distance turns negative, then bisection
 use: vec4 raymarchFixed(vec3 ro, vec3 rd)
-options: RAYMARCH_FIXED_STEP (0.05), RAYMARCH_MAX_STEPS (512), RAYMARCH_MAX_DIST (25.0), RAYMARCH_REFINE_STEPS (8, bisection steps after the crossing)
+  with float map(vec3 p) bound at require time (map = sceneSDF), as for raymarch
+options:
+  - RAYMARCH_FIXED_STEP: 0.05, the step length
+  - RAYMARCH_MAX_STEPS: 512, steps before giving up
+  - RAYMARCH_MAX_DIST: 25.0, where a ray ends as a miss
+  - RAYMARCH_REFINE_STEPS: 8, bisection steps after the crossing
 exact: any field whose zero set is the surface; features thinner than RAYMARCH_FIXED_STEP can be missed
-returns: vec4(t, steps taken, status, last distance); status 1 hit, 0 passed RAYMARCH_MAX_DIST, -1 ran out of steps
+returns: vec4(t, steps taken, status, last distance); status 1 hit, 0 passed RAYMARCH_MAX_DIST, -1 ran out of
+  steps
 range: |rd| = 1; ro finite, outside the shapes
 source: https://iquilezles.org/articles/terrainmarching/
 */

@@ -1,11 +1,26 @@
 /*
-description: Sphere tracing of shapes that stand on a floor plane y = floorY, all inside one axis-aligned box: the ray is marched (raymarchSpan) only over the span where it crosses the box in front of the floor, and where it finds no shape there it hits the floor analytically. Rays that miss the box take no steps; the shapes' distance never includes the floor, so rays grazing the floor are not slowed by it. The shapes, without the floor, are bound at require time: #pragma glslify: raymarchOnFloor = require('../raymarch/raymarchOnFloor.glsl', map = shapesSDF) (and mapRunnerUp = shapesRunnerUp with RAYMARCH_RUNNER_UP, see raymarchSpan)
+description: Sphere tracing of shapes in a box standing on the floor y = floorY, the floor hit analytically
 use: vec4 raymarchOnFloor(vec3 ro, vec3 rd, float floorY, vec3 boxCentre, vec3 boxHalf)
-options: RAYMARCH_MAX_DIST (100.0), RAYMARCH_MIN_DIST (0.0); and raymarchSpan's step knobs
-exact: inside the box as raymarchSpan; the floor hit is the ray-plane intersection (exact up to rounding, where a marched floor stops an epsilon short); needs every shape inside the box (map is never read outside it) and map a distance bound inside it
-returns: vec4(t, steps taken, status, last distance) as raymarch; status 1 a shape or the floor (last distance 0 on the floor), 0 a miss (t = RAYMARCH_MAX_DIST when the box was not crossed), -1 out of steps inside the box
+  with float map(vec3 p), the shapes without the floor, bound at require time (map = shapesSDF), and
+  mapRunnerUp as for raymarchSpan
+options:
+  - RAYMARCH_MAX_DIST: 100.0, where a ray ends as a miss
+  - RAYMARCH_MIN_DIST: 0.0, where the march starts
+  - RAYMARCH_MAX_STEPS: as raymarchSpan, the loop bound
+  - RAYMARCH_STEPS: as raymarchSpan, the steps allowed
+  - RAYMARCH_HIT_EPSILON: as raymarchSpan, the hit test
+  - RAYMARCH_RELATIVE_EPSILON: as raymarchSpan, the hit test scaled by t
+  - RAYMARCH_OMEGA: as raymarchSpan, over-relaxation
+  - RAYMARCH_AUTO_OMEGA: as raymarchSpan, omega from the slope
+  - RAYMARCH_HIT_SECANT: as raymarchSpan, the hit refined along the slope
+  - RAYMARCH_RUNNER_UP: as raymarchSpan, relaxed steps capped by the runner-up
+exact: inside the box as raymarchSpan; the floor hit is the ray-plane intersection, exact up to rounding; needs
+  every shape inside the box (map is never read outside it) and map a distance bound inside it
+returns: vec4(t, steps taken, status, last distance) as raymarch; status 1 a shape or the floor (last distance 0
+  on the floor), 0 a miss (t = RAYMARCH_MAX_DIST when the box was not crossed), -1 out of steps inside the box
 range: |rd| = 1; ro above the floor (ro.y > floorY); boxHalf > 0
-source: Hart, "Sphere tracing" (1996); bounding the march by the scene's box and an analytic floor as in https://iquilezles.org/articles/raymarchingdf/ (our own code)
+source: Hart, "Sphere tracing" (1996); bounding the march by the scene's box and an analytic floor as in
+  https://iquilezles.org/articles/raymarchingdf/ (our own code)
 */
 #ifndef RAYMARCH_MAX_DIST
 #define RAYMARCH_MAX_DIST 100.0

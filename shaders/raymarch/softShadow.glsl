@@ -1,8 +1,10 @@
 /*
-description: Soft shadow factor toward a light, from the closest approach of the ray to the scene (IQ's improved penumbra, smooth at the umbra edge). Scene bound at require time (map = sceneSDF)
+description: Soft shadow factor toward a light, from the ray's closest approach to the scene (IQ's improved penumbra)
 use: float softShadow(vec3 ro, vec3 rd, float tmin, float tmax, float w)
-options: RAYMARCH_SHADOW_STEPS (64)
-exact: n/a; 0 in full shadow, 1 fully lit
+  with float map(vec3 p) bound at require time (map = sceneSDF)
+options:
+  - RAYMARCH_SHADOW_STEPS: 64, samples along the shadow ray at most
+exact: n/a; 0 in full shadow, 1 fully lit, smooth at the umbra's edge
 range: |rd| = 1 toward the light; tmin > 0 (start off the surface); w > 0 the penumbra width (smaller is harder)
 source: https://iquilezles.org/articles/rmshadows/
 */

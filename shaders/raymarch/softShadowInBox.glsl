@@ -1,10 +1,14 @@
 /*
-description: Soft shadow cast by shapes that all lie inside an axis-aligned box (softShadow's RAYMARCH_SHADOW_STEPS applies): softShadow marched only over the part of the ray within the penumbra's reach of the box, and 1 without a step where the ray never comes that near. Exact against softShadow over [tmin, tmax]: outside the box grown by w * tmax every shape is at least that far, so h / (w t) >= 1 there and those samples cannot lower the result. The shapes are bound at require time (map = shapesSDF); a floor below them can be left out of map, as it cannot shade a point above it
+description: softShadow of shapes that all lie inside a box, marched only where the ray passes near the box
 use: float softShadowInBox(vec3 ro, vec3 rd, float tmin, float tmax, float w, vec3 boxCentre, vec3 boxHalf)
-options: none
-exact: as softShadow (the samples start where the ray enters the grown box, so they fall elsewhere along it than from tmin); needs every shape inside the box
+  with float map(vec3 p), the shapes, bound at require time (map = shapesSDF); a floor below them can be
+  left out, as it cannot shade a point above it
+options:
+  - RAYMARCH_SHADOW_STEPS: as softShadow, samples along the shadow ray at most
+exact: as softShadow (its samples start where the ray enters the box grown by w * tmax, so they fall elsewhere
+  along it than from tmin); 1 without a step where the ray misses that box; needs every shape inside the box
 range: as softShadow; boxHalf > 0
-source: https://iquilezles.org/articles/rmshadows/ (the penumbra estimate); the box bound is our own
+source: https://iquilezles.org/articles/rmshadows/ (the penumbra estimate); the box bound is our own (README.md)
 */
 #pragma glslify: softShadow = require('./softShadow.glsl', map = map)
 #pragma glslify: intersectBox = require('../trace/intersectBox.glsl')

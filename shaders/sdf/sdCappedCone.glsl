@@ -3,7 +3,8 @@ description: Signed distance to a cone frustum along y, half-height h, radius r1
 use: float sdCappedCone(vec3 p, float h, float r1, float r2)
 options: none
 exact: exact
-range: any p with |p| < 1e19 (length() overflows to Inf beyond); h > 0 or r1 != r2; r1, r2 >= 0 (r1 = r2 = 0 is a segment, h = 0 a disk). Measured against float64 geometry at 10k points, S = 1e-3 to 1e3: within 7.6e-7 relative, 1.1e-7 S near the surface; 1-Lipschitz
+range: any p with |p| < 1e19 (length() overflows to Inf beyond); h > 0 or r1 != r2; r1, r2 >= 0 (r1 = r2 = 0 is
+  a segment, h = 0 a disk)
 source: https://iquilezles.org/articles/distfunctions/
 */
 float sdCappedCone(vec3 p, float h, float r1, float r2) {

@@ -3,7 +3,7 @@ description: Signed distance to a cylinder along y with half-height h and radius
 use: float sdCappedCylinder(vec3 p, float h, float r)
 options: none
 exact: exact
-range: any p with |p| < 1e19 (length() overflows to Inf beyond); h >= 0, r >= 0. Measured against float64 geometry at 10k points, S = 1e-3 to 1e3: within 7.2e-7 relative, 9.7e-8 S near the surface; 1-Lipschitz
+range: any p with |p| < 1e19 (length() overflows to Inf beyond); h >= 0, r >= 0
 source: https://iquilezles.org/articles/distfunctions/
 */
 float sdCappedCylinder(vec3 p, float h, float r) {

@@ -3,7 +3,7 @@ description: Signed distance to a capsule: the segment a-b swept by a sphere of 
 use: float sdCapsule(vec3 p, vec3 a, vec3 b, float r)
 options: none
 exact: exact
-range: any p, a, b with |p| < 1e19 (length() overflows to Inf beyond); r >= 0; a = b gives a sphere (the division is guarded; without the guard it is NaN). Measured against float64 geometry at 10k points, S = 1e-3 to 1e3: within 5.2e-7 relative, 1.5e-7 S near the surface; 1-Lipschitz
+range: any p, a, b with |p| < 1e19 (length() overflows to Inf beyond); r >= 0; a = b gives a sphere
 source: https://iquilezles.org/articles/distfunctions/
 */
 float sdCapsule(vec3 p, vec3 a, vec3 b, float r) {

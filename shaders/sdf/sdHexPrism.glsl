@@ -3,7 +3,7 @@ description: Signed distance to a hexagonal prism along z; h.x is the apothem (c
 use: float sdHexPrism(vec3 p, vec2 h)
 options: none
 exact: exact
-range: any p with |p| < 1e19 (length() overflows to Inf beyond); h >= 0. Measured against float64 geometry (a hexagon extruded) at 10k points, S = 1e-3 to 1e3: within 6.5e-7 relative, 2.1e-7 S near the surface; 1-Lipschitz
+range: any p with |p| < 1e19 (length() overflows to Inf beyond); h >= 0
 source: https://iquilezles.org/articles/distfunctions/
 */
 float sdHexPrism(vec3 p, vec2 h) {

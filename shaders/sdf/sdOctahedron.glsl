@@ -3,7 +3,7 @@ description: Signed distance to a regular octahedron with vertices at distance s
 use: float sdOctahedron(vec3 p, float s)
 options: none
 exact: exact
-range: any p with |p| < 1e19 (length() overflows to Inf beyond); s >= 0. Measured against float64 geometry (projection onto the face simplex) at 10k points, S = 1e-3 to 1e3: within 4.3e-7 relative, 6.9e-8 S near the surface; 1-Lipschitz
+range: any p with |p| < 1e19 (length() overflows to Inf beyond); s >= 0
 source: https://iquilezles.org/articles/distfunctions/
 */
 float sdOctahedron(vec3 p, float s) {

@@ -3,7 +3,8 @@ description: Signed distance to the plane dot(p, n) + h = 0; n must be unit leng
 use: float sdPlane(vec3 p, vec3 n, float h)
 options: none
 exact: exact
-range: any finite p; |n| = 1. The absolute error is 1.8e-7 |p| (measured; dot(p, n) cancels near the plane far from the origin: 2.5e-5 relative at |p| = 1e3, d = 0.1); 1-Lipschitz
+range: any finite p; |n| = 1. Near the plane far from the origin dot(p, n) cancels: the absolute error is a few
+  float32 ulps of |p|
 source: https://iquilezles.org/articles/distfunctions/
 */
 float sdPlane(vec3 p, vec3 n, float h) {

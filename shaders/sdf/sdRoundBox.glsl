@@ -3,7 +3,7 @@ description: Signed distance to a box with half-extents b whose edges are rounde
 use: float sdRoundBox(vec3 p, vec3 b, float r)
 options: none
 exact: exact
-range: any p with |p| < 1e19 (length() overflows to Inf beyond); 0 <= r <= min(b). Measured against float64 geometry (the box shrunk by r, grown by a ball) at 10k points, S = 1e-3 to 1e3: within 3.3e-7 relative, 5.4e-8 S near the surface; 1-Lipschitz
+range: any p with |p| < 1e19 (length() overflows to Inf beyond); 0 <= r <= min(b)
 source: https://iquilezles.org/articles/distfunctions/
 */
 float sdRoundBox(vec3 p, vec3 b, float r) {

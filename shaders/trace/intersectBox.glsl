@@ -1,10 +1,11 @@
 /*
-description: Ray against an axis-aligned box by slabs: the parameters where the ray enters and leaves, and the outward normal of the face it crosses first in front of the origin (the exit face when the origin is inside)
+description: Ray against an axis-aligned box by slabs: where the ray enters and leaves, and the face's normal
 use: vec2 intersectBox(vec3 ro, vec3 rd, vec3 centre, vec3 halfSize, out vec3 normal)
 options: none
 exact: exact up to float32 rounding; axis-parallel rays are handled (no 0 * inf)
-returns: vec2(tNear, tFar), or vec2(-1.0) on a miss or when the box is wholly behind the origin
-range: rd != 0 (a zero component is fine); halfSize > 0. Measured at 10k rays (a tenth axis-parallel) against a float64 slab test: no hit or miss or face differs, entry t within 1.2e-6
+returns: vec2(tNear, tFar), or vec2(-1.0) on a miss or when the box is wholly behind the origin; normal: the
+  outward normal of the face the ray crosses first in front of the origin (the exit face from inside)
+range: rd != 0 (a zero component is fine); halfSize > 0
 source: Williams et al., "An Efficient and Robust Ray-Box Intersection Algorithm", JGT 10(1), 2005
 */
 vec2 intersectBox(vec3 ro, vec3 rd, vec3 centre, vec3 halfSize, out vec3 normal) {

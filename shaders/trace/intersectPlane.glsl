@@ -2,10 +2,11 @@
 description: Ray against the plane dot(p, n) + h = 0: the ray parameter of the crossing
 use: float intersectPlane(vec3 ro, vec3 rd, vec3 n, float h)
 options: none
-exact: exact up to float32 rounding
+exact: exact up to float32 rounding (of the two dot products)
 returns: t > 0 in front of the origin; -1.0 when the ray is parallel to the plane or the crossing is behind it
-range: |n| = 1; rd != 0. Measured at 10k rays: hit or miss as float64; t within 9.4e-8 (1 / |dot(rd, n)| + (|ro| + |h|) / |dot(ro, n) + h|) relative, the conditioning of the float32 dot products
-source: https://www.scratchapixel.com/lessons/3d-basic-rendering/minimal-ray-tracer-rendering-simple-shapes/ray-plane-and-ray-disk-intersection.html
+range: |n| = 1; rd != 0
+source: https://www.scratchapixel.com/lessons/3d-basic-rendering/minimal-ray-tracer-rendering-simple-shapes/
+  (the page on ray-plane and ray-disk intersection)
 */
 float intersectPlane(vec3 ro, vec3 rd, vec3 n, float h) {
   float denom = dot(rd, n);

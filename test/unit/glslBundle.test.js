@@ -51,7 +51,7 @@ describe('bundleGlsl', () => {
       else line += 1;
     }
     const [error] = parseShaderLog(`ERROR: ${file}:${line}: 'x' : made up`, code);
-    expect(error).toMatchObject({ file: 'shaders/csg/sminQuadratic.glsl', line: 12, message: "'x' : made up" });
+    expect(error).toMatchObject({ file: 'shaders/csg/sminQuadratic.glsl', line: 13, message: "'x' : made up" });
     expect(error.context.find((c) => c.mark).text).toContain('return min(a, b)');
   });
 
