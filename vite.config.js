@@ -3,7 +3,7 @@ import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { build, defineConfig } from 'vite';
 import { demoPath, demos, pages } from './demos/demos.js';
-import { glslify } from './src/vitePluginGlslify.js';
+import { glslify } from './src/glsl/vitePlugin.js';
 
 const root = path.dirname(fileURLToPath(import.meta.url));
 
@@ -24,7 +24,12 @@ function demoManifest() {
   return {
     name: 'raylab-demo-manifest',
     generateBundle() {
-      const manifest = demos.map(({ slug, title, description }) => ({ slug, title, description, path: demoPath(slug) }));
+      const manifest = demos.map(({ slug, title, description }) => ({
+        slug,
+        title,
+        description,
+        path: demoPath(slug),
+      }));
       this.emitFile({ type: 'asset', fileName: 'demos.json', source: JSON.stringify(manifest, null, 2) + '\n' });
     },
   };
@@ -65,9 +70,13 @@ function elementModule() {
       server.middlewares.use(async (req, res, next) => {
         if (!req.url.split('?')[0].endsWith('/element/raylab-element.js')) return next();
         try {
-          cached ??= build({ configFile: false, root, logLevel: 'warn', ...elementBuild(), build: { ...elementBuild().build, write: false } }).then(
-            (out) => (Array.isArray(out) ? out[0] : out).output[0].code,
-          );
+          cached ??= build({
+            configFile: false,
+            root,
+            logLevel: 'warn',
+            ...elementBuild(),
+            build: { ...elementBuild().build, write: false },
+          }).then((out) => (Array.isArray(out) ? out[0] : out).output[0].code);
           const code = await cached;
           res.setHeader('Content-Type', 'text/javascript');
           res.end(code);
@@ -80,26 +89,30 @@ function elementModule() {
   };
 }
 
-export default defineConfig(({ mode }) => mode === 'element' ? elementBuild() : ({
-  base: './',
-  plugins: [glslify(), demoManifest(), elementModule()],
-  resolve: {
-    // The in-page editor's glslify-bundle reads GLSL ES 3.00, as the Node build's does
-    // (src/editor/glslTokenizerEs300.cjs; src/glslBundle.js patches the same module in Node).
-    alias: [{ find: /^glsl-tokenizer\/string$/, replacement: path.join(root, 'src/editor/glslTokenizerEs300.cjs') }],
-  },
-  server: { host: '127.0.0.1' },
-  build: {
-    target: 'es2022',
-    // three.js r187 minifies to ~520 kB and tree-shakes little; it is one chunk shared by every page.
-    chunkSizeWarningLimit: 600,
-    rollupOptions: {
-      input: {
-        gallery: path.join(root, 'index.html'),
-        ...Object.fromEntries(demos.map((d) => [d.slug, path.join(root, demoPath(d.slug), 'index.html')])),
-        ...Object.fromEntries(pages.map((p) => [p.slug, path.join(root, demoPath(p.slug), 'index.html')])),
-        ...(mode === 'test' ? fixturePages() : {}),
+export default defineConfig(({ mode }) =>
+  mode === 'element'
+    ? elementBuild()
+    : {
+        base: './',
+        plugins: [glslify(), demoManifest(), elementModule()],
+        resolve: {
+          // The in-page editor's glslify-bundle reads GLSL ES 3.00, as the Node build's does
+          // (src/glsl/tokenizerEs300.cjs, which src/glsl/bundle.js installs the same way in Node).
+          alias: [{ find: /^glsl-tokenizer\/string$/, replacement: path.join(root, 'src/glsl/tokenizerEs300.cjs') }],
+        },
+        server: { host: '127.0.0.1' },
+        build: {
+          target: 'es2022',
+          // three.js r187 minifies to ~520 kB and tree-shakes little; it is one chunk shared by every page.
+          chunkSizeWarningLimit: 600,
+          rollupOptions: {
+            input: {
+              gallery: path.join(root, 'index.html'),
+              ...Object.fromEntries(demos.map((d) => [d.slug, path.join(root, demoPath(d.slug), 'index.html')])),
+              ...Object.fromEntries(pages.map((p) => [p.slug, path.join(root, demoPath(p.slug), 'index.html')])),
+              ...(mode === 'test' ? fixturePages() : {}),
+            },
+          },
+        },
       },
-    },
-  },
-}));
+);

@@ -1,26 +1,35 @@
-// Page-side measurements for the benchmark: every function here runs inside a demo page
-// (through puppeteer's page.evaluate) against window.raylab, the capture contract.
+// Measurements for the benchmark on one demo page: the page-side ones run inside it
+// (through puppeteer's page.evaluate) against window.raylab, the capture contract, and its
+// profiling module (window.raylab.profile(): src/runtime/profile.js, loaded on demand);
+// the read-backs are reduced here (steps, error, masks).
+// Medians of lists the page returns are taken here in Node (src/runtime/stats.js): a
+// page.evaluate callback cannot import.
+import { median } from '../src/runtime/stats.js';
 
 /** Recompiles the page with quality settings; throws on compile errors. */
 export async function configure(page, settings) {
-  const errors = await page.evaluate((s) => window.raylab.setQuality(s).map((e) => `${e.file}:${e.line} ${e.message}`), settings);
+  const errors = await page.evaluate(
+    (s) => window.raylab.setQuality(s).map((e) => `${e.file}:${e.line} ${e.message}`),
+    settings,
+  );
   if (errors.length) throw new Error(`compile failed for ${JSON.stringify(settings)}: ${errors.join('; ')}`);
 }
 
 /** Median ms per frame by 1-pixel reads, and by timer queries where the context has them. */
 export async function timeShader(page, frames) {
-  return page.evaluate(async (frames) => {
+  const { cpu, gpu } = await page.evaluate(async (frames) => {
     const stage = window.raylab.stage;
-    const cpu = stage.timeFrames({}, frames);
-    const gpu = await stage.timeFramesGpu(frames);
-    const median = (list) => [...list].sort((a, b) => a - b)[Math.floor(list.length / 2)];
-    return { ms: cpu.median, gpuMs: gpu ? median(gpu) : null };
+    const profile = await window.raylab.profile();
+    const cpu = profile.timeFrames(stage, {}, frames).median;
+    const gpu = await profile.timeFramesGpu(stage, frames);
+    return { cpu, gpu };
   }, frames);
+  return { ms: cpu, gpuMs: gpu ? median(gpu) : null };
 }
 
 /** The shader's output as floats (the display colour, or the raw debug view's numbers). */
 export async function readFloats(page) {
-  return page.evaluate(() => Array.from(window.raylab.stage.readFloatPixels()));
+  return page.evaluate(async () => Array.from((await window.raylab.profile()).readFloatPixels(window.raylab.stage)));
 }
 
 /** Mean and max steps and the share of pixels out of steps, from a raw view read-back. */
@@ -73,6 +82,25 @@ export function maskDifference(a, b) {
 }
 
 /**
+ * Steps (raw view) and the image of one setting, and its error against the reference
+ * (`{ image, mask }`, or null for the reference itself); the page is left compiled with the
+ * setting's display view.
+ */
+export async function measureSetting(page, settings, reference) {
+  await configure(page, { ...settings, view: 'raw' });
+  const steps = stepStats(await readFloats(page));
+  await configure(page, { ...settings, view: 'off' });
+  const image = await readFloats(page);
+  const error = reference ? imageError(image, reference.image) : { rmse: 0, offShare: 0 };
+  const maskDiff = reference ? maskDifference(steps.mask, reference.mask) : 0;
+  return {
+    result: { meanSteps: steps.meanSteps, maxSteps: steps.maxSteps, outOfSteps: steps.outOfSteps, ...error, maskDiff },
+    image,
+    mask: steps.mask,
+  };
+}
+
+/**
  * Keeps the shader just compiled (by configure) as variant `id`, so that it can be timed
  * later without a recompile: the page's material is held, with the uniform values it was
  * compiled with, and its dispose is deferred until releaseVariants (three.js frees a
@@ -82,7 +110,7 @@ export async function keepVariant(page, id) {
   await page.evaluate((id) => {
     const stage = window.raylab.stage;
     const kept = (window.__benchVariants ??= new Map());
-    const material = stage.mesh.material;
+    const material = stage.pass.mesh.material;
     if (kept.get(id)?.material === material) return;
     const dispose = material.dispose;
     material.dispose = () => {};
@@ -97,7 +125,7 @@ export async function releaseVariants(page) {
     const stage = window.raylab.stage;
     for (const { material, dispose } of window.__benchVariants?.values() ?? []) {
       material.dispose = dispose;
-      if (material !== stage.mesh.material) material.dispose();
+      if (material !== stage.pass.mesh.material) material.dispose();
     }
     window.__benchVariants = new Map();
   });
@@ -114,62 +142,62 @@ export async function releaseVariants(page) {
  *   one figure per round: the fastest of that round's draws (load only ever adds time)
  */
 export async function timeRounds(page, ids, { rounds, frames = 1 }) {
-  return page.evaluate(
-    async (ids, rounds, frames) => {
-      const stage = window.raylab.stage;
-      const kept = window.__benchVariants;
-      const renderer = stage.renderer;
-      const gl = renderer.getContext();
-      const ext = gl.getExtension('EXT_disjoint_timer_query_webgl2');
-      stage.resize();
-      const current = stage.mesh.material;
-      const savedValues = Object.fromEntries(Object.entries(stage.uniforms).map(([name, u]) => [name, u.value]));
-      const out = Object.fromEntries(ids.map((id) => [id, { ms: [], gpuMs: ext ? [] : null }]));
-      const pixel = new Uint8Array(4);
-      const read = () => gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, pixel);
-      // Drawn into the canvas's own buffer (RGBA8 like Stage.timeFrames' target; nothing is
-      // presented while the loop runs), which the stage redraws afterwards.
-      renderer.setRenderTarget(null);
-      for (let r = 0; r < rounds; r++) {
-        const pending = [];
-        for (let k = 0; k < ids.length; k++) {
-          const id = ids[(k + r) % ids.length];
-          const variant = kept.get(id);
-          stage.mesh.material = variant.material;
-          for (const [name, value] of Object.entries(variant.values)) if (stage.uniforms[name]) stage.uniforms[name].value = value;
-          renderer.render(stage.scene, stage.camera);
-          read();
-          const times = [];
-          for (let f = 0; f < frames; f++) {
-            const query = ext ? gl.createQuery() : null;
-            const start = performance.now();
-            if (query) gl.beginQuery(ext.TIME_ELAPSED_EXT, query);
-            renderer.render(stage.scene, stage.camera);
-            if (query) gl.endQuery(ext.TIME_ELAPSED_EXT);
-            read();
-            times.push(performance.now() - start);
-            if (query) pending.push({ id, query, f });
-          }
-          out[id].ms.push(Math.min(...times));
-        }
-        if (ext) {
-          const byId = {};
-          for (const { id, query } of pending) {
-            while (!gl.getQueryParameter(query, gl.QUERY_RESULT_AVAILABLE)) await new Promise((resolve) => setTimeout(resolve, 1));
-            (byId[id] ??= []).push(gl.getQueryParameter(query, gl.QUERY_RESULT) / 1e6);
-            gl.deleteQuery(query);
-          }
-          const disjoint = gl.getParameter(ext.GPU_DISJOINT_EXT);
-          for (const id of ids) out[id].gpuMs.push(disjoint ? null : Math.min(...byId[id]));
-        }
+  return page.evaluate(pageTimeRounds, ids, rounds, frames);
+}
+
+// timeRounds' loop, run in the page (puppeteer sends its source, so it reads nothing outside).
+async function pageTimeRounds(ids, rounds, frames) {
+  const stage = window.raylab.stage;
+  const kept = window.__benchVariants;
+  const renderer = stage.renderer;
+  const gl = renderer.getContext();
+  const ext = gl.getExtension('EXT_disjoint_timer_query_webgl2');
+  stage.resize();
+  const pass = stage.pass;
+  const current = pass.mesh.material;
+  const savedValues = Object.fromEntries(Object.entries(stage.uniforms).map(([name, u]) => [name, u.value]));
+  const out = Object.fromEntries(ids.map((id) => [id, { ms: [], gpuMs: ext ? [] : null }]));
+  const pixel = new Uint8Array(4);
+  const read = () => gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, pixel);
+  // Drawn into the canvas's own buffer (RGBA8 like profile.timeFrames' target; nothing is
+  // presented while the loop runs), which the stage redraws afterwards.
+  for (let r = 0; r < rounds; r++) {
+    const pending = [];
+    for (let k = 0; k < ids.length; k++) {
+      const id = ids[(k + r) % ids.length];
+      const variant = kept.get(id);
+      pass.mesh.material = variant.material;
+      for (const [name, value] of Object.entries(variant.values))
+        if (stage.uniforms[name]) stage.uniforms[name].value = value;
+      pass.draw(renderer, null);
+      read();
+      const times = [];
+      for (let f = 0; f < frames; f++) {
+        const query = ext ? gl.createQuery() : null;
+        const start = performance.now();
+        if (query) gl.beginQuery(ext.TIME_ELAPSED_EXT, query);
+        pass.draw(renderer, null);
+        if (query) gl.endQuery(ext.TIME_ELAPSED_EXT);
+        read();
+        times.push(performance.now() - start);
+        if (query) pending.push({ id, query, f });
       }
-      stage.mesh.material = current;
-      for (const [name, value] of Object.entries(savedValues)) if (stage.uniforms[name]) stage.uniforms[name].value = value;
-      stage.invalidate();
-      return out;
-    },
-    ids,
-    rounds,
-    frames,
-  );
+      out[id].ms.push(Math.min(...times));
+    }
+    if (ext) {
+      const byId = {};
+      for (const { id, query } of pending) {
+        while (!gl.getQueryParameter(query, gl.QUERY_RESULT_AVAILABLE))
+          await new Promise((resolve) => setTimeout(resolve, 1));
+        (byId[id] ??= []).push(gl.getQueryParameter(query, gl.QUERY_RESULT) / 1e6);
+        gl.deleteQuery(query);
+      }
+      const disjoint = gl.getParameter(ext.GPU_DISJOINT_EXT);
+      for (const id of ids) out[id].gpuMs.push(disjoint ? null : Math.min(...byId[id]));
+    }
+  }
+  pass.mesh.material = current;
+  for (const [name, value] of Object.entries(savedValues)) if (stage.uniforms[name]) stage.uniforms[name].value = value;
+  stage.invalidate();
+  return out;
 }

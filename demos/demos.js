@@ -5,21 +5,81 @@
  * (and thumbnail) capture, such as the samples per pixel of an accumulating scene.
  */
 export const demos = [
-  { slug: 'sphere', title: 'Bare-bones sphere', description: 'The smallest raymarcher: 32 steps, hit at 0.01, coloured by the hit position.' },
+  {
+    slug: 'sphere',
+    title: 'Bare-bones sphere',
+    description: 'The smallest raymarcher: 32 steps, hit at 0.01, coloured by the hit position.',
+  },
   { slug: 'csg', title: 'CSG', description: 'A box minus a sphere, with their union and intersection beside it.' },
-  { slug: 'blend', title: 'Smooth blends', description: 'Four smooth minimums side by side: quadratic, cubic, exponential, circular.' },
-  { slug: 'primitives', title: 'Primitives', description: 'Every distance primitive of the library on a floor, with soft shadows and ambient occlusion.' },
-  { slug: 'mouse', title: 'Mouse', description: 'Drag to orbit; the cushion under the pointer is pushed in and the blob pulled toward it.' },
-  { slug: 'moving', title: 'Something moving', description: 'Animated CSG and smooth blends, with simplex noise from the glsl-noise package.' },
+  {
+    slug: 'blend',
+    title: 'Smooth blends',
+    description: 'Four smooth minimums side by side: quadratic, cubic, exponential, circular.',
+  },
+  {
+    slug: 'primitives',
+    title: 'Primitives',
+    description: 'Every distance primitive of the library on a floor, with soft shadows and ambient occlusion.',
+  },
+  {
+    slug: 'mouse',
+    title: 'Mouse',
+    description: 'Drag to orbit; the cushion under the pointer is pushed in and the blob pulled toward it.',
+  },
+  {
+    slug: 'moving',
+    title: 'Something moving',
+    description: 'Animated CSG and smooth blends, with simplex noise from the glsl-noise package.',
+  },
   { slug: 'walker', title: 'Walker', description: 'A figure of capsules and smooth unions walking in place.' },
-  { slug: 'raycast', title: 'Ray casting', description: 'Wolfenstein-style: one ray per column through a grid map by DDA, walls scaled by perpendicular distance.' },
-  { slug: 'raytrace', title: 'Ray tracing', description: 'Whitted ray tracing: analytic spheres and a box, hard shadows, mirror reflection and glass refraction.' },
-  { slug: 'pathtrace', title: 'Path tracing', description: 'A Cornell box path traced with next-event estimation, accumulated progressively.', capture: 'spp=64' },
-  { slug: 'spheres', title: 'Spheres', description: "The chapter's raymarcher in three steps: one sphere, infinite repetition seen from 1000, a flight through it." },
-  { slug: 'marching', title: 'Fixed step vs sphere tracing', description: 'Fixed steps beside sphere tracing on a 24-step budget: lost grazing rays leave halos. Heatmap of steps per pixel.' },
-  { slug: 'noise', title: 'Noise', description: 'Value noise, gradient noise and fBm side by side, drifting; sliders set the octaves, lacunarity and gain.' },
-  { slug: 'clouds', title: 'Clouds', description: 'Volumetric clouds: fBm density marched with Beer-Lambert absorption and a light march toward the sun.' },
-  { slug: 'methods', title: 'Three ray models, one scene', description: 'Ray tracing, raymarching and path tracing of the same spheres side by side, each timed.', capture: 'spp=32' },
+  {
+    slug: 'raycast',
+    title: 'Ray casting',
+    description:
+      'Wolfenstein-style: one ray per column through a grid map by DDA, walls scaled by perpendicular distance.',
+  },
+  {
+    slug: 'raytrace',
+    title: 'Ray tracing',
+    description:
+      'Whitted ray tracing: analytic spheres and a box, hard shadows, mirror reflection and glass refraction.',
+  },
+  {
+    slug: 'pathtrace',
+    title: 'Path tracing',
+    description: 'A Cornell box path traced with next-event estimation, accumulated progressively.',
+    capture: 'spp=64',
+  },
+  {
+    slug: 'spheres',
+    title: 'Spheres',
+    description:
+      "The chapter's raymarcher in three steps: one sphere, infinite repetition seen from 1000, a flight through it.",
+  },
+  {
+    slug: 'marching',
+    title: 'Fixed step vs sphere tracing',
+    description:
+      'Fixed steps beside sphere tracing on a 24-step budget: lost grazing rays leave halos. Heatmap of steps per pixel.',
+  },
+  {
+    slug: 'noise',
+    title: 'Noise',
+    description:
+      'Value noise, gradient noise and fBm side by side, drifting; sliders set the octaves, lacunarity and gain.',
+  },
+  {
+    slug: 'clouds',
+    title: 'Clouds',
+    description:
+      'Volumetric clouds: fBm density marched with Beer-Lambert absorption and a light march toward the sun.',
+  },
+  {
+    slug: 'methods',
+    title: 'Three ray models, one scene',
+    description: 'Ray tracing, raymarching and path tracing of the same spheres side by side, each timed.',
+    capture: 'spp=32',
+  },
 ];
 
 /**

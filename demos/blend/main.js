@@ -1,4 +1,4 @@
 import fragmentShader from './scene.glsl';
-import { raymarchQuality } from '../../shaders/raymarch/quality.js';
+import { raymarchQuality } from '../raymarchQuality.js';
 
 export default { name: 'blend', fragmentShader, quality: raymarchQuality };

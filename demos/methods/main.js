@@ -1,10 +1,11 @@
 import fragmentShader from './scene.glsl';
+import { timeFrames } from '../../src/runtime/profile.js';
 
 const NAMES = ['ray tracing', 'raymarching', 'path tracing (1 sample)'];
 
 /** Times each renderer over the whole canvas and shows the figures in the panel. */
 function measure(stage, list) {
-  const times = NAMES.map((name, method) => ({ name, ms: stage.timeFrames({ method }, 5).median }));
+  const times = NAMES.map((name, method) => ({ name, ms: timeFrames(stage, { method }, 5).median }));
   const { width, height } = stage.canvas;
   list.replaceChildren(
     ...times.map(({ name, ms }) => {

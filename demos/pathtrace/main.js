@@ -4,7 +4,15 @@ import fragmentShader from './scene.glsl';
 // to give the runtime the same samples per frame, so that its sample count stays right.
 const pathQuality = {
   knobs: [
-    { name: 'spf', label: 'samples per frame', define: 'PATH_SAMPLES', type: 'int', min: 1, max: 64, stage: 'samplesPerFrame' },
+    {
+      name: 'spf',
+      label: 'samples per frame',
+      define: 'PATH_SAMPLES',
+      type: 'int',
+      min: 1,
+      max: 64,
+      accumulator: 'samplesPerFrame',
+    },
     { name: 'bounces', label: 'bounce depth', define: 'PATH_MAX_BOUNCES', type: 'int', min: 1, max: 64 },
     { name: 'nee', label: 'next-event estimation', define: 'PATH_NEE', type: 'bool' },
   ],

@@ -2,7 +2,7 @@
  * The in-page shader editor: CodeMirror 6 on the demo's scene source, recompiling live.
  *
  * Each edit, 300 ms after the last keystroke (or at once with Mod-Enter), is bundled in the
- * page against the shipped chunk library (browserGlslify.js) and handed to
+ * page against the shipped chunk library (src/glsl/pageBundle.js) and handed to
  * `stage.setShader()`, which keeps the last good shader running when it fails. Errors whose
  * file is the scene are marked in the gutter at their line (CodeMirror's lint gutter, the
  * message in its tooltip); every error, the library chunks' included, is also listed as text
@@ -16,17 +16,13 @@
  * Loaded by dynamic import from editorLauncher.js; `window.raylab.editor` is the instance,
  * for tests and the console.
  */
-import { basicSetup } from 'codemirror';
-import { EditorState } from '@codemirror/state';
-import { EditorView, keymap } from '@codemirror/view';
-import { HighlightStyle, syntaxHighlighting } from '@codemirror/language';
-import { lintGutter, setDiagnostics } from '@codemirror/lint';
-import { tags } from '@lezer/highlight';
-import { formatShaderError } from '../shaderErrors.js';
-import { GlslBundleError, createBundler } from './browserGlslify.js';
-import { glsl } from './glslLanguage.js';
+import { setDiagnostics } from '@codemirror/lint';
+import { formatShaderError } from '../runtime/shaderErrors.js';
+import { asShaderError, createBundler } from '../glsl/pageBundle.js';
+import { button, element, saveText } from './panel.js';
+import { createView } from './view.js';
 import { chunkLibrary, scenePath, sceneSources } from './library.js';
-import { ShareLinkError, decodeShareHash, encodeShareHash, hasSharedSource } from './share.js';
+import { ShareLinkError, decodeShareHash, hasSharedSource, shareSource } from './share.js';
 import './editor.css';
 
 /** Quiet time after the last edit before recompiling: long enough not to compile mid-word. */
@@ -36,7 +32,7 @@ const bundler = createBundler(chunkLibrary);
 
 /**
  * Opens the editor panel on a demo's scene (or on the shared source in location.hash).
- * @param {{ slug: string, stage: import('../Stage.js').Stage, compile?: (bundle: string) => object[] }} options
+ * @param {{ slug: string, stage: import('../runtime/Stage.js').Stage, compile?: (bundle: string) => object[] }} options
  * @returns {Promise<ShaderEditor>}
  */
 export async function openShaderEditor({ slug, stage, compile }) {
@@ -51,7 +47,7 @@ export async function openShaderEditor({ slug, stage, compile }) {
 
 export class ShaderEditor {
   /**
-   * @param {{ stage: import('../Stage.js').Stage, path: string, original: string,
+   * @param {{ stage: import('../runtime/Stage.js').Stage, path: string, original: string,
    *   compile?: (bundle: string) => object[] }} options
    *   path: the scene's root-relative path, as bundles and errors name it; original: its text;
    *   compile: swaps a bundle in as the page's shader (default stage.setShader), returns the errors
@@ -67,6 +63,17 @@ export class ShaderEditor {
     this.errors = [];
     this.waiters = [];
 
+    const host = this.buildPanel(path);
+    this.view = createView(host, original, {
+      onChange: () => this.schedule(),
+      onCompile: () => this.compile(),
+      onSave: () => this.download(),
+    });
+    this.show();
+  }
+
+  /** The panel: toolbar, status line, share link box, the editor's host, the messages. @returns the host */
+  buildPanel(path) {
     this.panel = element('aside', 'shader-editor');
     this.panel.setAttribute('aria-label', 'GLSL editor');
     const title = element('span', 'shader-editor-title', path);
@@ -86,28 +93,7 @@ export class ShaderEditor {
     this.messages = element('pre', 'shader-editor-messages');
     this.panel.append(toolbar, this.status, this.link, host, this.messages);
     document.body.append(this.panel);
-
-    this.view = new EditorView({
-      parent: host,
-      state: EditorState.create({
-        doc: original,
-        extensions: [
-          basicSetup,
-          glsl,
-          lintGutter(),
-          syntaxHighlighting(highlightStyle),
-          darkTheme,
-          keymap.of([
-            { key: 'Mod-Enter', run: () => (this.compile(), true) },
-            { key: 'Mod-s', run: () => (this.download(), true), preventDefault: true },
-          ]),
-          EditorView.updateListener.of((update) => {
-            if (update.docChanged) this.schedule();
-          }),
-        ],
-      }),
-    });
-    this.show();
+    return host;
   }
 
   /** The source in the editor now. */
@@ -243,45 +229,24 @@ export class ShaderEditor {
     await this.compile();
   }
 
-  /** Puts the source in the URL's hash (so a reload keeps it) and copies the link. @returns {Promise<string>} the link */
+  /** Puts the source in the URL's hash (so a reload keeps it) and copies the link. @returns {Promise<string|null>} the link */
   async share() {
-    let hash;
-    try {
-      hash = await encodeShareHash(this.source);
-    } catch (error) {
-      this.setStatus(`Not shared: ${error instanceof ShareLinkError ? error.message : error}`, 'refused');
+    const result = await shareSource(this.source);
+    if (result.refused) {
+      this.setStatus(`Not shared: ${result.refused}`, 'refused');
       return null;
     }
-    const url = `${location.origin}${location.pathname}${location.search}${hash}`;
-    history.replaceState(history.state, '', url);
-    this.link.value = url;
+    this.link.value = result.url;
     this.link.hidden = false;
     this.link.select();
-    let copied = false;
-    try {
-      await navigator.clipboard?.writeText(url);
-      copied = Boolean(navigator.clipboard);
-    } catch {
-      // No clipboard permission (or an insecure origin): the link is selected in the box.
-    }
-    this.setStatus(
-      `${copied ? 'Link copied' : 'Link below'}: ${url.length} characters, the source deflated into the hash.`,
-      'shared',
-    );
-    return url;
+    const where = result.copied ? 'Link copied' : 'Link below';
+    this.setStatus(`${where}: ${result.url.length} characters, the source deflated into the hash.`, 'shared');
+    return result.url;
   }
 
   /** Saves the editor's source as scene.glsl. */
   download() {
-    const url = URL.createObjectURL(new Blob([this.source], { type: 'text/plain' }));
-    const anchor = document.createElement('a');
-    anchor.href = url;
-    anchor.download = 'scene.glsl';
-    anchor.hidden = true;
-    document.body.append(anchor);
-    anchor.click();
-    anchor.remove();
-    setTimeout(() => URL.revokeObjectURL(url), 1000);
+    saveText(this.source, 'scene.glsl');
   }
 
   /** Back to the demo's own source; a shared hash is dropped from the URL. */
@@ -304,54 +269,3 @@ export class ShaderEditor {
     this.status.hidden = text === '';
   }
 }
-
-/** A bundling failure in the shape of a compile error; its message loses the "file:line: " the error already carries. */
-function asShaderError(error) {
-  if (error instanceof GlslBundleError) {
-    const prefix = [error.file, error.line].filter((v) => v !== undefined && v !== null).join(':') + ': ';
-    const message = error.message.startsWith(prefix) ? error.message.slice(prefix.length) : error.message;
-    return { message, file: error.file ?? null, line: error.line ?? null, context: [] };
-  }
-  return { message: `could not bundle: ${error?.message ?? error}`, file: null, line: null, context: [] };
-}
-
-function element(tag, className, text) {
-  const node = document.createElement(tag);
-  node.className = className;
-  if (text !== undefined) node.textContent = text;
-  return node;
-}
-
-function button(label, title, onClick) {
-  const node = element('button', 'shader-editor-button', label);
-  node.type = 'button';
-  node.title = title;
-  node.dataset.action = label.toLowerCase();
-  node.addEventListener('click', onClick);
-  return node;
-}
-
-const highlightStyle = HighlightStyle.define([
-  { tag: tags.keyword, color: '#c792ea' },
-  { tag: tags.typeName, color: '#82aaff' },
-  { tag: [tags.standard(tags.variableName), tags.atom], color: '#7fdbca' },
-  { tag: tags.number, color: '#f78c6c' },
-  { tag: tags.meta, color: '#ffcb6b' },
-  { tag: tags.comment, color: '#7a8599', fontStyle: 'italic' },
-  { tag: tags.string, color: '#c3e88d' },
-  { tag: tags.operator, color: '#89ddff' },
-]);
-
-const darkTheme = EditorView.theme(
-  {
-    '&': { height: '100%', color: '#e0e0e0', backgroundColor: '#151515' },
-    '.cm-content': { caretColor: '#fff', fontFamily: 'ui-monospace, SFMono-Regular, Menlo, Consolas, monospace' },
-    '.cm-gutters': { backgroundColor: '#1b1b1b', color: '#6b6b6b', border: 'none' },
-    '.cm-activeLine': { backgroundColor: 'rgb(255 255 255 / 0.04)' },
-    '.cm-activeLineGutter': { backgroundColor: 'rgb(255 255 255 / 0.06)' },
-    '&.cm-focused .cm-selectionBackground, .cm-selectionBackground, ::selection': { backgroundColor: '#264f78' },
-    '&.cm-focused .cm-cursor': { borderLeftColor: '#fff' },
-    '.cm-tooltip': { backgroundColor: '#222', border: '1px solid #444' },
-  },
-  { dark: true },
-);

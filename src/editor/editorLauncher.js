@@ -15,7 +15,7 @@ import { hasSharedSource } from './sharePrefix.js';
 import './launcher.css';
 
 /**
- * @param {{ demo: { name: string }, stage: import('../Stage.js').Stage, capture: boolean,
+ * @param {{ demo: { name: string }, stage: import('../runtime/Stage.js').Stage, capture: boolean,
  *   compile?: (bundle: string) => object[] }} options compile: makes a bundled source the page's
  *   shader, as the page builds it (quality defines and all), returning the compile errors;
  *   defaults to stage.setShader
@@ -45,7 +45,10 @@ export function attachEditor({ demo, stage, capture, compile }) {
     // The first click opens the panel (the editor shows itself); later ones toggle it.
     button.addEventListener('click', () => {
       const toggle = opening !== null;
-      open().then((editor) => toggle && editor.toggle(), () => {});
+      open().then(
+        (editor) => toggle && editor.toggle(),
+        () => {},
+      );
     });
     (document.querySelector('.info') ?? document.body).append(button);
   }

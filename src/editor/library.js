@@ -9,13 +9,13 @@
 const rekey = (modules) =>
   Object.fromEntries(Object.entries(modules).map(([key, load]) => [key.replace(/^(\.\.\/)+/, ''), load]));
 
-/** @type {import('./browserGlslify.js').Library} */
+/** @type {import('../glsl/pageBundle.js').Library} */
 export const chunkLibrary = {
   ...rekey(import.meta.glob('../../shaders/**/*.glsl', { query: '?raw', import: 'default' })),
   ...rekey(import.meta.glob('../../node_modules/glsl-noise/**/*.glsl', { query: '?raw', import: 'default' })),
 };
 
-/** @type {import('./browserGlslify.js').Library} */
+/** @type {import('../glsl/pageBundle.js').Library} */
 export const sceneSources = rekey(import.meta.glob('../../demos/*/scene.glsl', { query: '?raw', import: 'default' }));
 
 /** The path the editor gives a demo's scene: its file in the repository, as error messages name it. */

@@ -31,6 +31,8 @@ export const MAX_PAYLOAD_CHARS = Math.ceil((MAX_SOURCE_BYTES * 4) / 3) + 4;
 /** Input fed to the inflater at a time: at most ~264 KiB of output can queue up behind it. */
 export const INFLATE_SLICE_BYTES = 256;
 
+// Control characters are what this pattern is for.
+// eslint-disable-next-line no-control-regex
 const CONTROL = /[\u0000-\u0008\u000B\u000C\u000E-\u001F\u007F-\u009F]/;
 const BIDI = /[\u061C\u200E\u200F\u202A-\u202E\u2066-\u2069]/;
 
@@ -81,12 +83,17 @@ export async function decodeShareHash(hash) {
   } catch {
     throw new ShareLinkError('the shared source is not UTF-8 text');
   }
-  for (const [pattern, what] of [[CONTROL, 'control characters'], [BIDI, 'bidirectional control characters']]) {
+  for (const [pattern, what] of [
+    [CONTROL, 'control characters'],
+    [BIDI, 'bidirectional control characters'],
+  ]) {
     const found = pattern.exec(source);
     if (!found) continue;
     const code = found[0].codePointAt(0).toString(16).toUpperCase().padStart(4, '0');
     const line = source.slice(0, found.index).split('\n').length;
-    throw new ShareLinkError(`the shared source holds ${what} (U+${code} on line ${line}); GLSL is text, and shown code must be the code compiled`);
+    throw new ShareLinkError(
+      `the shared source holds ${what} (U+${code} on line ${line}); GLSL is text, and shown code must be the code compiled`,
+    );
   }
   return source;
 }
@@ -142,4 +149,25 @@ function toBase64Url(bytes) {
 function fromBase64Url(text) {
   const binary = atob(text.replace(/-/g, '+').replace(/_/g, '/'));
   return Uint8Array.from(binary, (c) => c.charCodeAt(0));
+}
+
+/**
+ * Puts `source` in the page URL's hash (so a reload keeps it) and copies the link where the
+ * clipboard allows. @returns {Promise<{ url?: string, copied?: boolean, refused?: string }>}
+ */
+export async function shareSource(source) {
+  let hash;
+  try {
+    hash = await encodeShareHash(source);
+  } catch (error) {
+    return { refused: error instanceof ShareLinkError ? error.message : String(error) };
+  }
+  const url = `${location.origin}${location.pathname}${location.search}${hash}`;
+  history.replaceState(history.state, '', url);
+  try {
+    await navigator.clipboard?.writeText(url);
+    return { url, copied: Boolean(navigator.clipboard) };
+  } catch {
+    return { url, copied: false }; // no clipboard permission (or an insecure origin): the link is shown
+  }
 }

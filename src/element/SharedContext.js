@@ -1,11 +1,11 @@
-import { WebGLRenderer } from 'three';
+import { createRenderer } from '../runtime/renderer.js';
 
 /**
  * The one WebGL context every <raylab-scene> on a page draws with. Chrome keeps 16 live
  * WebGL contexts per page and silently drops the least recently used past that, so the
  * elements share one THREE.WebGLRenderer on a canvas that is never in the page: each
  * element's Stage draws into the bottom-left corner of its drawing buffer and copies the
- * frame onto the element's own 2D canvas (src/Stage.js, shared mode).
+ * frame onto the element's own 2D canvas (SharedOutput in src/runtime/).
  *
  * One animation-frame loop serves every element. Each frame it draws the elements that are
  * due (on screen, and changed or animated: Stage.needsFrame), least recently drawn first,
@@ -29,10 +29,7 @@ export class SharedContext {
     this.raf = 0;
     this.canvas = document.createElement('canvas');
     try {
-      this.renderer = new WebGLRenderer({ canvas: this.canvas, antialias: false, alpha: false, powerPreference: 'high-performance' });
-      this.renderer.setPixelRatio(1);
-      // Compile errors reach each element through its Stage's diagnostics, not the console.
-      this.renderer.debug.onShaderError = () => {};
+      this.renderer = createRenderer(this.canvas);
     } catch (error) {
       this.error = error;
     }

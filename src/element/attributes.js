@@ -2,7 +2,7 @@
  * Attribute values of <raylab-scene>, read leniently: a value that does not parse gives a
  * console warning and the default, never an exception.
  */
-import { CAPTURE_PARSERS, parseDecimal } from '../captureParams.js';
+import { CAPTURE_PARSERS, parseDecimal } from '../scene/captureParams.js';
 
 const warn = (message) => console.warn(`raylab-scene: ${message}`);
 
@@ -17,7 +17,7 @@ export function parseDpr(raw) {
 
 /**
  * The capture contract as attributes: `time` (?t), `frame`, `mouse` ("X,Y", 0..1 from the
- * bottom-left), `spp`, read by the same parsers as a demo page's query (src/captureParams.js).
+ * bottom-left), `spp`, read by the same parsers as a demo page's query (src/scene/captureParams.js).
  * @returns the value, or null (absent, or malformed: warned)
  */
 export function parseCapture(name, raw) {
@@ -43,4 +43,59 @@ export function parseMode(raw) {
   if (raw === null || raw === 'shadertoy' || raw === 'raylab') return raw;
   warn(`ignoring mode="${raw}" (want shadertoy or raylab); telling the mode from the source`);
   return null;
+}
+
+const numberOrNull = (raw) => {
+  const value = parseDecimal(raw);
+  return Number.isFinite(value) ? value : null;
+};
+
+/** `el.name = null|undefined|false` removes the attribute, `true` sets it empty, anything else as text. */
+function setOrRemove(element, name, value) {
+  if (value === null || value === undefined || value === false) element.removeAttribute(name);
+  else element.setAttribute(name, value === true ? '' : String(value));
+}
+
+/**
+ * Defines properties that mirror attributes on `proto`: `text` ones read as the attribute's
+ * string (an array is written joined by commas), `numbers` as a number or null. A getter
+ * already on `proto` (dpr's) is kept.
+ */
+export function mirrorAttributes(proto, { text, numbers }) {
+  const define = (name, get) => {
+    const own = Object.getOwnPropertyDescriptor(proto, name)?.get;
+    const set = function (value) {
+      setOrRemove(this, name, Array.isArray(value) ? value.join(',') : value);
+    };
+    Object.defineProperty(proto, name, { get: own ?? get(name), set, configurable: true });
+  };
+  for (const name of text)
+    define(
+      name,
+      (n) =>
+        function () {
+          return this.getAttribute(n);
+        },
+    );
+  for (const name of numbers)
+    define(
+      name,
+      (n) =>
+        function () {
+          return numberOrNull(this.getAttribute(n));
+        },
+    );
+}
+
+/**
+ * Properties a page set before the module defined the element (`el.demo = 'csg'`) hide the
+ * accessors: they are taken over (as attributes) on first connection.
+ */
+export function adoptEarlyProperties(element, names) {
+  for (const name of names) {
+    if (!Object.prototype.hasOwnProperty.call(element, name)) continue;
+    const value = element[name];
+    delete element[name];
+    element[name] = value;
+  }
 }

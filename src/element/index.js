@@ -6,6 +6,7 @@
 import { RaylabScene } from './RaylabScene.js';
 import { currentContext } from './SharedContext.js';
 
-if (globalThis.customElements && !customElements.get('raylab-scene')) customElements.define('raylab-scene', RaylabScene);
+if (globalThis.customElements && !customElements.get('raylab-scene'))
+  customElements.define('raylab-scene', RaylabScene);
 
 export { RaylabScene, currentContext };

@@ -41,7 +41,7 @@ export function looksLikeShadertoy(source) {
 
 /**
  * Wraps an author's source so that the compiler's line numbers are the author's: a
- * `// glslify-files:` header names it and `#line 1 1` restarts the count (src/shaderErrors.js).
+ * `// glslify-files:` header names it and `#line 1 1` restarts the count (src/runtime/shaderErrors.js).
  * @param {string} source @param {string} name shown in errors @param {boolean} shadertoy
  */
 export function wrapSource(source, name, shadertoy) {
@@ -54,8 +54,8 @@ export function wrapSource(source, name, shadertoy) {
 
 let black = null;
 
-/** Uniforms of Shadertoy mode and the hook that sets them each frame. */
-export function shadertoyUniforms() {
+/** Shadertoy mode's uniforms, and its Builtins options: the aliases and the hook that sets the rest each frame. */
+export function shadertoyInputs() {
   black ??= Object.assign(new DataTexture(new Uint8Array([0, 0, 0, 255]), 1, 1), { needsUpdate: true });
   const uniforms = {
     iResolution: { value: new Vector3(1, 1, 1) },
@@ -82,8 +82,13 @@ export function shadertoyUniforms() {
     if (frozen) all.iDate.value = [2000, 0, 1, time];
     else {
       const now = new Date();
-      all.iDate.value = [now.getFullYear(), now.getMonth(), now.getDate(), now.getHours() * 3600 + now.getMinutes() * 60 + now.getSeconds() + now.getMilliseconds() / 1000];
+      all.iDate.value = [
+        now.getFullYear(),
+        now.getMonth(),
+        now.getDate(),
+        now.getHours() * 3600 + now.getMinutes() * 60 + now.getSeconds() + now.getMilliseconds() / 1000,
+      ];
     }
   };
-  return { uniforms, beforeDraw };
+  return { uniforms, builtins: { aliases: SHADERTOY_ALIASES, animated: SHADERTOY_ANIMATED, beforeDraw } };
 }

@@ -40,7 +40,9 @@ export function chunkReference(dir) {
     for (const { file, header } of list) {
       const use = header?.fieldLines.use?.[0];
       const options = header?.options.length ? header.options.map((o) => `\`${o.name}\``).join(', ') : 'none';
-      out.push(`| [${path.basename(file, '.glsl')}](${file}) | \`${cell(use)}\` | ${cell(exactness(header?.fields ?? {}))} | ${options} |`);
+      out.push(
+        `| [${path.basename(file, '.glsl')}](${file}) | \`${cell(use)}\` | ${cell(exactness(header?.fields ?? {}))} | ${options} |`,
+      );
     }
   }
   out.push('', END);

@@ -1,6 +1,6 @@
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
 import { demoPath } from '../../demos/demos.js';
-import { capturePage, launchBrowser } from '../helpers/capture.js';
+import { capturePage, launchBrowser } from '../../src/testing/capture.js';
 
 const siteUrl = inject('siteUrl');
 let browser;
@@ -19,7 +19,9 @@ describe('progressive accumulation (the path tracer page)', () => {
     expect(shot.problems).toEqual([]);
     expect(shot.ready.samples).toBe(6);
     await new Promise((r) => setTimeout(r, 800));
-    expect(await shot.page.evaluate(() => [window.raylab.stage.samples, window.raylab.stage.framesDrawn])).toEqual([6, 6]);
+    expect(await shot.page.evaluate(() => [window.raylab.stage.samples, window.raylab.stage.framesDrawn])).toEqual([
+      6, 6,
+    ]);
     await shot.page.close();
   });
 
@@ -50,8 +52,15 @@ describe('progressive accumulation (the path tracer page)', () => {
     await new Promise((r) => setTimeout(r, 300));
     const framesBefore = await page.evaluate(() => window.raylab.stage.framesDrawn);
     await page.evaluate(() => window.loseContext.restoreContext());
-    await page.waitForFunction((n) => window.raylab.stage.framesDrawn >= n + 3 && !window.raylab.stage.converging, { timeout: 20_000 }, framesBefore);
-    const after = await page.evaluate(() => ({ samples: window.raylab.stage.samples, errors: window.raylab.errors.length }));
+    await page.waitForFunction(
+      (n) => window.raylab.stage.framesDrawn >= n + 3 && !window.raylab.stage.converging,
+      { timeout: 20_000 },
+      framesBefore,
+    );
+    const after = await page.evaluate(() => ({
+      samples: window.raylab.stage.samples,
+      errors: window.raylab.errors.length,
+    }));
     const pixels = await (await page.$('canvas')).screenshot();
     await page.close();
     expect(shot.problems).toEqual([]);

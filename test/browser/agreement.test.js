@@ -1,5 +1,5 @@
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { launchBrowser } from '../helpers/capture.js';
+import { launchBrowser } from '../../src/testing/capture.js';
 import { runKernel } from '../helpers/readback.js';
 
 // One sphere, one camera, two renderers: the analytic ray-sphere test (shaders/trace/) and
@@ -62,9 +62,12 @@ describe('ray tracing and raymarching agree', () => {
       if (traced !== marched) traceVsMarch++;
       if (traced !== exact) traceVsExact++;
       // Depth: away from the silhouette, where grazing rays stop short within the epsilon.
-      if (traced && marched && Math.hypot(...closest) < 0.95 * RADIUS) worstDepth = Math.max(worstDepth, Math.abs(tTrace - tMarch) / tTrace);
+      if (traced && marched && Math.hypot(...closest) < 0.95 * RADIUS)
+        worstDepth = Math.max(worstDepth, Math.abs(tTrace - tMarch) / tTrace);
     }
-    console.log(`agreement: ${hits} hit pixels; trace vs march differ on ${traceVsMarch}, trace vs float64 on ${traceVsExact}; worst relative depth gap inside 0.95 r ${worstDepth.toExponential(2)}`);
+    console.log(
+      `agreement: ${hits} hit pixels; trace vs march differ on ${traceVsMarch}, trace vs float64 on ${traceVsExact}; worst relative depth gap inside 0.95 r ${worstDepth.toExponential(2)}`,
+    );
     expect(hits).toBeGreaterThan(0.1 * count);
     expect(traceVsMarch / count).toBeLessThanOrEqual(0.001);
     expect(traceVsExact / count).toBeLessThanOrEqual(0.001);

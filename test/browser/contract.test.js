@@ -1,6 +1,6 @@
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
 import { demoPath, demos } from '../../demos/demos.js';
-import { capturePage, launchBrowser } from '../helpers/capture.js';
+import { capturePage, launchBrowser } from '../../src/testing/capture.js';
 
 const siteUrl = inject('siteUrl');
 let browser;
@@ -17,7 +17,9 @@ describe('the built site', () => {
     const response = await fetch(`${siteUrl}demos.json`);
     expect(response.ok).toBe(true);
     const manifest = await response.json();
-    expect(manifest).toEqual(demos.map(({ slug, title, description }) => ({ slug, title, description, path: demoPath(slug) })));
+    expect(manifest).toEqual(
+      demos.map(({ slug, title, description }) => ({ slug, title, description, path: demoPath(slug) })),
+    );
   });
 
   it('shows a gallery card per demo, each linking to a page that exists', async () => {
@@ -27,7 +29,11 @@ describe('the built site', () => {
     page.on('requestfailed', (r) => problems.push(`failed: ${r.url()}`));
     await page.goto(siteUrl, { waitUntil: 'networkidle0' });
     const cards = await page.$$eval('.card a', (links) =>
-      links.map((a) => ({ href: a.href, title: a.querySelector('h2').textContent, thumb: a.querySelector('img').naturalWidth })),
+      links.map((a) => ({
+        href: a.href,
+        title: a.querySelector('h2').textContent,
+        thumb: a.querySelector('img').naturalWidth,
+      })),
     );
     await page.close();
     expect(problems).toEqual([]);
@@ -41,7 +47,9 @@ describe('the built site', () => {
 
 describe('the capture contract on bad input', () => {
   it('reports a broken chunk by file and line, shows it as text, and still resolves ready', async () => {
-    const shot = await capturePage(browser, `${siteUrl}test/fixtures/broken-shader/?t=1&size=160x90`, { keepOpen: true });
+    const shot = await capturePage(browser, `${siteUrl}test/fixtures/broken-shader/?t=1&size=160x90`, {
+      keepOpen: true,
+    });
     const overlay = await shot.page.$eval('.error-overlay', (el) => ({ hidden: el.hidden, text: el.textContent }));
     await shot.page.close();
     expect(shot.problems).toEqual([]);
@@ -57,7 +65,10 @@ describe('the capture contract on bad input', () => {
     expect(shot.problems).toEqual([]);
     expect(shot.ready.errors).toEqual([]);
     for (const name of ['t', 'size', 'mouse', 'frame']) {
-      expect(shot.warnings.some((w) => w.includes(`?${name}=`)), `no warning for ?${name}`).toBe(true);
+      expect(
+        shot.warnings.some((w) => w.includes(`?${name}=`)),
+        `no warning for ?${name}`,
+      ).toBe(true);
     }
     // No size given: the canvas fills the 1024x768 viewport.
     expect(shot.ready).toMatchObject({ width: 1024, height: 768 });

@@ -3,8 +3,8 @@ import path from 'node:path';
 import crypto from 'node:crypto';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { createServer } from 'vite';
-import { launchBrowser } from '../helpers/capture.js';
-import { ROOT } from '../helpers/site.js';
+import { launchBrowser } from '../../src/testing/capture.js';
+import { ROOT } from '../../src/testing/site.js';
 
 // A throwaway page under test/.tmp/ (git-ignored), so the test edits no file of the repo.
 const dir = path.join(ROOT, 'test/.tmp', `hot-${process.pid}`);
@@ -28,7 +28,10 @@ beforeAll(async () => {
     path.join(dir, 'scene.glsl'),
     `uniform vec2 resolution;\n#pragma glslify: tint = require('./tint.glsl')\nvoid main() { gl_FragColor = vec4(tint(gl_FragCoord.xy / resolution), 1.0); }\n`,
   );
-  fs.writeFileSync(path.join(dir, 'main.js'), `import fragmentShader from './scene.glsl';\nexport default { name: 'hot', fragmentShader };\n`);
+  fs.writeFileSync(
+    path.join(dir, 'main.js'),
+    `import fragmentShader from './scene.glsl';\nexport default { name: 'hot', fragmentShader };\n`,
+  );
   const shell = fs.readFileSync(path.join(ROOT, 'demos/sphere/index.html'), 'utf8').replaceAll('../../', '../../../');
   fs.writeFileSync(path.join(dir, 'index.html'), shell);
   server = await createServer({ root: ROOT, logLevel: 'silent', server: { host: '127.0.0.1', port: 0 } });
@@ -60,7 +63,11 @@ describe('the dev server', () => {
     await page.goto(url, { waitUntil: 'load' });
     await page.evaluate(() => window.raylab.ready);
     await page.evaluate(() => (window.notReloaded = true));
-    const digest = async () => crypto.createHash('md5').update(await (await page.$('canvas')).screenshot()).digest('hex');
+    const digest = async () =>
+      crypto
+        .createHash('md5')
+        .update(await (await page.$('canvas')).screenshot())
+        .digest('hex');
     const before = await digest();
     const clockBefore = await page.evaluate(() => window.raylab.stage.clock.getElapsed());
 

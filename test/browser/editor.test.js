@@ -2,11 +2,11 @@ import fs from 'node:fs';
 import path from 'node:path';
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
 import { demoPath, demos } from '../../demos/demos.js';
-import { bundleGlsl } from '../../src/glslBundle.js';
-import { createBundler } from '../../src/editor/browserGlslify.js';
+import { bundleGlsl } from '../../src/glsl/bundle.js';
+import { createBundler } from '../../src/glsl/pageBundle.js';
 import { encodeShareHash } from '../../src/editor/share.js';
-import { capturePage, launchBrowser } from '../helpers/capture.js';
-import { ROOT } from '../helpers/site.js';
+import { capturePage, launchBrowser } from '../../src/testing/capture.js';
+import { ROOT } from '../../src/testing/site.js';
 
 // The in-page editor (src/editor/) on the sphere demo, which draws once per change: every
 // frame compared here is drawn at ?t=1, so two frames of one shader are bit-identical.

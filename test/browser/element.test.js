@@ -1,5 +1,5 @@
 import { describe, expect, inject, it } from 'vitest';
-import { useBrowser } from '../helpers/capture.js';
+import { useBrowser } from '../../src/testing/capture.js';
 
 // <raylab-scene> on the fixture page test/fixtures/element/ (the element from source, as a
 // bundler user gets it); the built module is exercised by embed.test.js and package.test.js.
@@ -104,7 +104,8 @@ function readScenes(page, selector = 'raylab-scene') {
 /** Not one flat colour: some pixel differs from the first by more than 8 in a channel. */
 function nonBlank({ data }) {
   for (let i = 4; i < data.length; i += 4) {
-    if (Math.abs(data[i] - data[0]) > 8 || Math.abs(data[i + 1] - data[1]) > 8 || Math.abs(data[i + 2] - data[2]) > 8) return true;
+    if (Math.abs(data[i] - data[0]) > 8 || Math.abs(data[i + 1] - data[1]) > 8 || Math.abs(data[i + 2] - data[2]) > 8)
+      return true;
   }
   return false;
 }
@@ -127,7 +128,9 @@ describe('<raylab-scene>: one context for all', () => {
   it('renders 40 elements, each non-blank, on one WebGL context with no context warning', async () => {
     const { page, log } = await openFixture({ width: 1100, height: 400 });
     const demos = ['sphere', 'csg', 'raycast', 'noise', 'spheres', 'marching', 'blend', 'raytrace'];
-    const html = Array.from({ length: 40 }, (_, i) => (i % 5 === 0 ? `<raylab-scene demo="${demos[(i / 5) | 0]}" time="1"></raylab-scene>` : gradient(i))).join('\n');
+    const html = Array.from({ length: 40 }, (_, i) =>
+      i % 5 === 0 ? `<raylab-scene demo="${demos[(i / 5) | 0]}" time="1"></raylab-scene>` : gradient(i),
+    ).join('\n');
     const results = await addScenes(page, html);
     expect(results.flatMap((r, i) => r.errors.map((e) => `${i}: ${e.file}:${e.line} ${e.message}`))).toEqual([]);
     const scenes = await readScenes(page);
@@ -174,16 +177,26 @@ void main() {
     const { heavyMs, lightMs } = await page.evaluate(async () => {
       const scenes = [...document.querySelectorAll('raylab-scene')];
       // Until each has drawn 4 frames and has a frame time (timer queries resolve frames late).
-      while (scenes.some((s) => s.stats().frames < 4 || s.stats().msPerFrame == null)) await new Promise((r) => requestAnimationFrame(r));
-      return { heavyMs: scenes[0].stats().msPerFrame, lightMs: Math.max(...scenes.slice(1).map((s) => s.stats().msPerFrame)) };
+      while (scenes.some((s) => s.stats().frames < 4 || s.stats().msPerFrame == null))
+        await new Promise((r) => requestAnimationFrame(r));
+      return {
+        heavyMs: scenes[0].stats().msPerFrame,
+        lightMs: Math.max(...scenes.slice(1).map((s) => s.stats().msPerFrame)),
+      };
     });
     const budget = Math.min(12, heavyMs / 8);
     await page.evaluate((budget) => (window.raylabElement.currentContext().budgetMs = budget), budget);
-    const before = await page.evaluate(() => [...document.querySelectorAll('raylab-scene')].map((s) => s.stats().frames));
+    const before = await page.evaluate(() =>
+      [...document.querySelectorAll('raylab-scene')].map((s) => s.stats().frames),
+    );
     await new Promise((r) => setTimeout(r, 2500));
-    const after = await page.evaluate(() => [...document.querySelectorAll('raylab-scene')].map((s) => s.stats().frames));
+    const after = await page.evaluate(() =>
+      [...document.querySelectorAll('raylab-scene')].map((s) => s.stats().frames),
+    );
     const drawn = after.map((n, i) => n - before[i]);
-    console.log(`frame budget ${budget.toFixed(1)} ms: heavy scene ${heavyMs.toFixed(1)} ms a frame, light ones ${lightMs.toFixed(1)} ms; frames in 2.5 s: heavy ${drawn[0]}, light ${drawn.slice(1).join(', ')}`);
+    console.log(
+      `frame budget ${budget.toFixed(1)} ms: heavy scene ${heavyMs.toFixed(1)} ms a frame, light ones ${lightMs.toFixed(1)} ms; frames in 2.5 s: heavy ${drawn[0]}, light ${drawn.slice(1).join(', ')}`,
+    );
     expect(drawn[0]).toBeGreaterThanOrEqual(2);
     for (const light of drawn.slice(1)) expect(light).toBeGreaterThanOrEqual(3 * drawn[0]);
     await page.close();
@@ -193,11 +206,16 @@ void main() {
 describe('<raylab-scene>: faults survived', () => {
   it('shows every scene again within 1 s of a restored context, with no console error', async () => {
     const { page, log } = await openFixture();
-    await addScenes(page, `<raylab-scene demo="csg" time="1"></raylab-scene><raylab-scene demo="noise" time="1"></raylab-scene>${gradient(3)}${gradient(7)}`);
+    await addScenes(
+      page,
+      `<raylab-scene demo="csg" time="1"></raylab-scene><raylab-scene demo="noise" time="1"></raylab-scene>${gradient(3)}${gradient(7)}`,
+    );
     const before = await readScenes(page);
     const lost = await page.evaluate(async () => {
       const scenes = [...document.querySelectorAll('raylab-scene')];
-      const heard = scenes.map((s) => new Promise((r) => s.addEventListener('contextlost', () => r(true), { once: true })));
+      const heard = scenes.map(
+        (s) => new Promise((r) => s.addEventListener('contextlost', () => r(true), { once: true })),
+      );
       window.__lose = window.raylabElement.currentContext().renderer.getContext().getExtension('WEBGL_lose_context');
       window.__lose.loseContext();
       return Promise.all(heard);
@@ -213,11 +231,14 @@ describe('<raylab-scene>: faults survived', () => {
     const elapsed = await page.evaluate(async () => {
       const scenes = [...document.querySelectorAll('raylab-scene')];
       const frames = scenes.map((s) => s.stats().frames);
-      const restored = scenes.map((s) => new Promise((r) => s.addEventListener('contextrestored', () => r(), { once: true })));
+      const restored = scenes.map(
+        (s) => new Promise((r) => s.addEventListener('contextrestored', () => r(), { once: true })),
+      );
       const start = performance.now();
       window.__lose.restoreContext();
       await Promise.all(restored);
-      while (scenes.some((s, i) => s.stats().frames === frames[i]) && performance.now() - start < 5000) await new Promise((r) => requestAnimationFrame(r));
+      while (scenes.some((s, i) => s.stats().frames === frames[i]) && performance.now() - start < 5000)
+        await new Promise((r) => requestAnimationFrame(r));
       return performance.now() - start;
     });
     console.log(`context restore: every element drew again ${elapsed.toFixed(0)} ms after restoreContext()`);
@@ -236,7 +257,15 @@ void main() {
   gl_FragColor = vec4(1.0) oops;
 }
 </script></raylab-scene>`;
-    const heard = page.evaluate(() => new Promise((r) => document.addEventListener('error', (e) => e.target.matches?.('.broken') && r(e.detail.log), { capture: true, once: true })));
+    const heard = page.evaluate(
+      () =>
+        new Promise((r) =>
+          document.addEventListener('error', (e) => e.target.matches?.('.broken') && r(e.detail.log), {
+            capture: true,
+            once: true,
+          }),
+        ),
+    );
     const results = await addScenes(page, ANIMATED + broken + ANIMATED);
     expect(results[0].errors).toEqual([]);
     expect(results[2].errors).toEqual([]);
@@ -270,7 +299,9 @@ void main() {
     });
     const results = await addScenes(page, `<raylab-scene demo="csg"></raylab-scene>${gradient(1)}${ANIMATED}`);
     expect(results.every((r) => r.errors.length === 1 && /WebGL2 unavailable/.test(r.errors[0].message))).toBe(true);
-    const texts = await page.evaluate(() => [...document.querySelectorAll('raylab-scene')].map((s) => s.shadowRoot.querySelector('.status').textContent));
+    const texts = await page.evaluate(() =>
+      [...document.querySelectorAll('raylab-scene')].map((s) => s.shadowRoot.querySelector('.status').textContent),
+    );
     for (const text of texts) expect(text).toMatch(/needs WebGL 2/);
     expect(log.errors.filter((e) => e.startsWith('page error'))).toEqual([]);
     await page.close();
@@ -281,9 +312,9 @@ void main() {
     await addScenes(page, `<raylab-scene demo="csg" quality="banana" dpr="-1" time="NaN" mode="bogus"></raylab-scene>`);
     const state = await page.evaluate(() => {
       const s = document.querySelector('raylab-scene');
-      return { dpr: s.dpr, steps: s.stage.defines.RAYMARCH_STEPS, frozen: s.stage.clock.frozen, time: s.time };
+      return { dpr: s.dpr, steps: s.stage.pass.defines.RAYMARCH_STEPS, frozen: s.stage.clock.frozen, time: s.time };
     });
-    const { raymarchQuality } = await import('../../shaders/raymarch/quality.js');
+    const { raymarchQuality } = await import('../../demos/raymarchQuality.js');
     expect(state).toEqual({ dpr: 2, steps: String(raymarchQuality.presets.balanced.steps), frozen: false, time: null });
     const said = log.warnings.join('\n');
     expect(said).toMatch(/quality="banana"/);
@@ -296,15 +327,22 @@ void main() {
 
   it('shows a compiler log that carries markup as text: no element made, no script run', async () => {
     const { page } = await openFixture();
-    const results = await addScenes(page, `<raylab-scene><script type="x-shader/x-fragment">
+    const results = await addScenes(
+      page,
+      `<raylab-scene><script type="x-shader/x-fragment">
 #error <img src=x onerror="window.__pwned = 1"><b>bold</b>
 void main() { gl_FragColor = vec4(1.0); }
-</script></raylab-scene>`);
+</script></raylab-scene>`,
+    );
     expect(results[0].errors.length).toBeGreaterThan(0);
     await new Promise((r) => setTimeout(r, 300));
     const seen = await page.evaluate(() => {
       const root = document.querySelector('raylab-scene').shadowRoot;
-      return { text: root.querySelector('.status').textContent, img: root.querySelectorAll('img, b').length, pwned: window.__pwned ?? null };
+      return {
+        text: root.querySelector('.status').textContent,
+        img: root.querySelectorAll('img, b').length,
+        pwned: window.__pwned ?? null,
+      };
     });
     expect(seen.text).toContain('<img src=x onerror="window.__pwned = 1"><b>bold</b>');
     expect(seen).toMatchObject({ img: 0, pwned: null });
@@ -361,7 +399,9 @@ void main() { gl_FragColor = vec4(1.0); }
       for (let i = 0; i < 100; i++) await cycle(i);
       return { baseline, after: measure(), byType: window.__probe.observersByType() };
     }, 'void mainImage(out vec4 c, in vec2 p) { c = vec4(p / iResolution.xy, sin(iTime), 1.0); }');
-    console.log(`100 add/remove cycles: ${JSON.stringify(counts.after)}, observers by type ${JSON.stringify(counts.byType)}`);
+    console.log(
+      `100 add/remove cycles: ${JSON.stringify(counts.after)}, observers by type ${JSON.stringify(counts.byType)}`,
+    );
     expect(counts.after).toEqual(counts.baseline);
     expect(counts.after).toMatchObject({ programs: 0, geometries: 0, views: 0, looping: false });
     // (One MutationObserver is Vite's module-preload polyfill, there from the start.)
@@ -393,7 +433,9 @@ void main() { gl_FragColor = vec4(1.0); }
       document.querySelectorAll('raylab-scene')[0].uniforms.resolution = null;
     });
     expect(log.warnings.some((w) => /ignoring uniforms\.resolution = null/.test(w))).toBe(true);
-    expect(log.warnings.some((w) => /ignoring resolution = null \(the shader declares vec2 resolution\)/.test(w))).toBe(true);
+    expect(log.warnings.some((w) => /ignoring resolution = null \(the shader declares vec2 resolution\)/.test(w))).toBe(
+      true,
+    );
     await page.close();
   });
 
@@ -429,29 +471,41 @@ void main() { gl_FragColor = vec4(1.0); }
 
   it('redraws a still scene at a new devicePixelRatio, and the shared buffer shrinks when the big element leaves', async () => {
     const { page } = await openFixture();
-    await addScenes(page, `${gradient(2)}<raylab-scene class="big" time="1" style="width: 600px; height: 300px"><script type="x-shader/x-fragment">void main() { gl_FragColor = vec4(1.0); }</script></raylab-scene>`);
+    await addScenes(
+      page,
+      `${gradient(2)}<raylab-scene class="big" time="1" style="width: 600px; height: 300px"><script type="x-shader/x-fragment">void main() { gl_FragColor = vec4(1.0); }</script></raylab-scene>`,
+    );
     const sizes = () =>
       page.evaluate(() => {
         const c = window.raylabElement.currentContext().canvas;
-        return { element: document.querySelector('raylab-scene').shadowRoot.querySelector('canvas').width, buffer: [c.width, c.height] };
+        return {
+          element: document.querySelector('raylab-scene').shadowRoot.querySelector('canvas').width,
+          buffer: [c.width, c.height],
+        };
       });
     expect(await sizes()).toEqual({ element: 96, buffer: [600, 300] });
     await page.evaluate(() => document.querySelector('.big').remove());
     await new Promise((r) => setTimeout(r, 50));
     expect((await sizes()).buffer).toEqual([96, 54]);
     await page.setViewport({ width: 1024, height: 768, deviceScaleFactor: 2 });
-    await page.waitForFunction(() => document.querySelector('raylab-scene').shadowRoot.querySelector('canvas').width === 192, { timeout: 3000 });
+    await page.waitForFunction(
+      () => document.querySelector('raylab-scene').shadowRoot.querySelector('canvas').width === 192,
+      { timeout: 3000 },
+    );
     expect((await sizes()).element).toBe(192);
     await page.close();
   });
 
   it('compiles a GLSL ES 3.00 file that declares its own output, with its #version line', async () => {
     const { page } = await openFixture();
-    const [result] = await addScenes(page, `<raylab-scene time="0" style="width: 8px; height: 8px"><script type="x-shader/x-fragment">#version 300 es
+    const [result] = await addScenes(
+      page,
+      `<raylab-scene time="0" style="width: 8px; height: 8px"><script type="x-shader/x-fragment">#version 300 es
 precision highp float;
 out vec4 fragColor;
 void main() { fragColor = vec4(0.0, 1.0, 0.0, 1.0); }
-</script></raylab-scene>`);
+</script></raylab-scene>`,
+    );
     expect(result.errors).toEqual([]);
     const [scene] = await readScenes(page);
     expect(scene.data.slice(0, 4)).toEqual([0, 255, 0, 255]);
@@ -462,12 +516,15 @@ void main() { fragColor = vec4(0.0, 1.0, 0.0, 1.0); }
 describe('<raylab-scene>: what a scene gets', () => {
   it('runs a Shadertoy shader unchanged: iResolution, iTime, iDate, iMouse against float64', async () => {
     const { page } = await openFixture();
-    await addScenes(page, `<raylab-scene time="1.5" style="width: 64px; height: 32px"><script type="x-shader/x-fragment">
+    await addScenes(
+      page,
+      `<raylab-scene time="1.5" style="width: 64px; height: 32px"><script type="x-shader/x-fragment">
 void mainImage(out vec4 fragColor, in vec2 fragCoord) {
   vec2 uv = fragCoord / iResolution.xy;
   fragColor = vec4(uv.x, uv.y * iResolution.z, fract(iTime * 0.25) + fract(iDate.w * 0.25) + iMouse.x, 0.25);
 }
-</script></raylab-scene>`);
+</script></raylab-scene>`,
+    );
     const [scene] = await readScenes(page);
     const { width, height, data } = scene;
     expect([width, height]).toEqual([64, 32]);
@@ -475,7 +532,9 @@ void mainImage(out vec4 fragColor, in vec2 fragCoord) {
     for (let row = 0; row < height; row++) {
       const y = height - 1 - row; // the 2D canvas's top row is the shader's last
       for (let x = 0; x < width; x++) {
-        const expected = [(x + 0.5) / width, (y + 0.5) / height, 2 * ((1.5 * 0.25) % 1)].map((v) => Math.round(Math.min(1, v) * 255));
+        const expected = [(x + 0.5) / width, (y + 0.5) / height, 2 * ((1.5 * 0.25) % 1)].map((v) =>
+          Math.round(Math.min(1, v) * 255),
+        );
         const i = (row * width + x) * 4;
         for (let c = 0; c < 3; c++) worst = Math.max(worst, Math.abs(data[i + c] - expected[c]));
         expect(data[i + 3]).toBe(255); // alpha ignored, as on Shadertoy
@@ -487,13 +546,16 @@ void mainImage(out vec4 fragColor, in vec2 fragCoord) {
 
   it('honours the capture contract as attributes: time, frame, mouse, spp', async () => {
     const { page, log } = await openFixture();
-    const [held] = await addScenes(page, `<raylab-scene time="2" frame="7" mouse="0.25,0.75" style="width: 40px; height: 20px"><script type="x-shader/x-fragment">
+    const [held] = await addScenes(
+      page,
+      `<raylab-scene time="2" frame="7" mouse="0.25,0.75" style="width: 40px; height: 20px"><script type="x-shader/x-fragment">
 uniform vec2 resolution;
 uniform vec4 mouse;
 uniform float time;
 uniform int frame;
 void main() { gl_FragColor = vec4(mouse.xy / resolution, float(frame) / 255.0 + time / 8.0, 1.0); }
-</script></raylab-scene>`);
+</script></raylab-scene>`,
+    );
     expect(held).toMatchObject({ frame: 7, time: 2, width: 40, height: 20, errors: [] });
     const [scene] = await readScenes(page);
     const expected = [64, 191, 7 + 64, 255]; // 0.25, 0.75, 7/255 + 2/8, of 255
@@ -501,7 +563,10 @@ void main() { gl_FragColor = vec4(mouse.xy / resolution, float(frame) / 255.0 + 
       for (let c = 0; c < 4; c++) expect(Math.abs(scene.data[i + c] - expected[c])).toBeLessThanOrEqual(1);
     }
     // spp: an accumulating demo is ready after exactly that many samples, then rests.
-    const [traced] = await addScenes(page, `<raylab-scene demo="pathtrace" time="1" spp="5" style="width: 48px; height: 27px"></raylab-scene>`);
+    const [traced] = await addScenes(
+      page,
+      `<raylab-scene demo="pathtrace" time="1" spp="5" style="width: 48px; height: 27px"></raylab-scene>`,
+    );
     expect(traced).toMatchObject({ samples: 5, errors: [] });
     await new Promise((r) => setTimeout(r, 400));
     expect(await page.evaluate(() => document.querySelectorAll('raylab-scene')[1].stats().samples)).toBe(5);
@@ -511,10 +576,13 @@ void main() { gl_FragColor = vec4(mouse.xy / resolution, float(frame) / 255.0 + 
 
   it('sets custom uniforms from JavaScript: el.uniforms.tint = [r, g, b]', async () => {
     const { page } = await openFixture();
-    await addScenes(page, `<raylab-scene style="width: 8px; height: 8px"><script type="x-shader/x-fragment">
+    await addScenes(
+      page,
+      `<raylab-scene style="width: 8px; height: 8px"><script type="x-shader/x-fragment">
 uniform vec3 tint;
 void main() { gl_FragColor = vec4(tint, 1.0); }
-</script></raylab-scene>`);
+</script></raylab-scene>`,
+    );
     const colourAfter = (tint) =>
       page.evaluate(async (tint) => {
         const scene = document.querySelector('raylab-scene');

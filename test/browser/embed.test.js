@@ -1,7 +1,7 @@
 import { describe, expect, inject, it } from 'vitest';
-import { lumaSpread, useBrowser } from '../helpers/capture.js';
-import { compareWithGolden } from '../helpers/goldens.js';
-import { captureEmbedPage } from '../helpers/embed.js';
+import { lumaSpread, useBrowser } from '../../src/testing/capture.js';
+import { compareWithGolden } from '../../src/testing/goldens.js';
+import { captureEmbedPage } from '../../src/testing/embed.js';
 
 // The Embed page loads the built element module (element/raylab-element.js), the file its
 // snippet tells a visitor to copy, and shows each example's markup beside the live scene.
@@ -17,12 +17,15 @@ describe('the Embed page', () => {
 
     // Each snippet is the markup of its live example.
     expect(shot.snippets[0]).toBe('<raylab-scene demo="csg" quality="high"></raylab-scene>');
-    expect(shot.snippets[1]).toMatch(/^<raylab-scene>\n  <script type="x-shader\/x-fragment">[\s\S]*void mainImage/);
+    expect(shot.snippets[1]).toMatch(/^<raylab-scene>\n {2}<script type="x-shader\/x-fragment">[\s\S]*void mainImage/);
     expect(shot.snippets[2]).toMatch(/src="rings.glsl"[\s\S]*uniforms\.tint = \[0\.3, 0\.7, 1\.0\]/);
 
     expect(lumaSpread(shot.png)).toBeGreaterThan(4);
     const result = compareWithGolden('embed', shot.png);
     expect(result.missing, 'no golden for the Embed page: run npm run screenshots, look at it, commit it').toBe(false);
-    expect(result.share, `the Embed page differs from its golden on ${result.differing} pixels; see ${result.output}`).toBeLessThanOrEqual(0.001);
+    expect(
+      result.share,
+      `the Embed page differs from its golden on ${result.differing} pixels; see ${result.output}`,
+    ).toBeLessThanOrEqual(0.001);
   });
 });

@@ -1,5 +1,5 @@
-import { KEEP_OPEN_URL, startBrowser } from '../helpers/capture.js';
-import { serveBuiltSite } from '../helpers/site.js';
+import { KEEP_OPEN_URL, startBrowser } from '../../src/testing/capture.js';
+import { serveBuiltSite } from '../../src/testing/site.js';
 
 /**
  * Builds the site once (with the test fixtures) and serves it for every browser test, and

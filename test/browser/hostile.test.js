@@ -4,9 +4,9 @@ import zlib from 'node:zlib';
 import { describe, expect, inject, it } from 'vitest';
 import { demoPath } from '../../demos/demos.js';
 import { encodeShareHash } from '../../src/editor/share.js';
-import { useBrowser } from '../helpers/capture.js';
+import { useBrowser } from '../../src/testing/capture.js';
 import { countGlObjects } from '../helpers/glObjects.js';
-import { ROOT } from '../helpers/site.js';
+import { ROOT } from '../../src/testing/site.js';
 
 // Hostile and broken input, as a new user or an attacker gives it: each case ends in a clear
 // error or warning, a resolved `ready`, and nothing leaked, frozen or written where it must not be.
@@ -67,7 +67,9 @@ const addScene = (page, html, ms = 10_000) =>
       const scene = holder.querySelector('raylab-scene');
       const events = [];
       scene.addEventListener('error', (e) => events.push(e.detail.errors.length));
-      const timeout = new Promise((_, reject) => setTimeout(() => reject(new Error(`ready did not resolve in ${ms} ms`)), ms));
+      const timeout = new Promise((_, reject) =>
+        setTimeout(() => reject(new Error(`ready did not resolve in ${ms} ms`)), ms),
+      );
       const ready = await Promise.race([scene.ready, timeout]);
       return { ...JSON.parse(JSON.stringify(ready)), ms: performance.now() - start, errorEvents: events };
     },
@@ -96,7 +98,10 @@ describe('hostile input: shaders three would choke on', () => {
   it('refuses an unroll_loop bomb before three expands it: in a share link, an inline shader and a src file', async () => {
     const source = SPHERE.replace('void main()', `${BOMB}void main()`);
     const demo = await openDemo('sphere', '?t=1&size=160x90', { hash: await encodeShareHash(source) });
-    expect(demo.ready.errors[0]).toMatchObject({ file: 'demos/sphere/scene.glsl', line: lineOf(source, 'unroll_loop_start') });
+    expect(demo.ready.errors[0]).toMatchObject({
+      file: 'demos/sphere/scene.glsl',
+      line: lineOf(source, 'unroll_loop_start'),
+    });
     expect(demo.ready.errors[0].message).toMatch(/unroll/);
     expect(demo.log.pageErrors).toEqual([]);
     await demo.page.close();
@@ -151,7 +156,10 @@ describe('hostile input: shaders three would choke on', () => {
     const bad = MOVING.replace('uniform float time;', 'uniform vec3 time;').replace(/\btime\b(?!;)/g, 'time.x');
     expect(bad).toMatch(/uniform vec3 time;/);
     const demo = await openDemo('moving', '?t=1&size=160x90', { hash: await encodeShareHash(bad) });
-    expect(demo.ready.errors[0]).toMatchObject({ file: 'demos/moving/scene.glsl', line: lineOf(bad, 'uniform vec3 time') });
+    expect(demo.ready.errors[0]).toMatchObject({
+      file: 'demos/moving/scene.glsl',
+      line: lineOf(bad, 'uniform vec3 time'),
+    });
     expect(demo.ready.errors[0].message).toMatch(/uniform time is declared vec3/);
     const state = await demo.page.evaluate(async () => {
       const frames = window.raylab.stage.framesDrawn;
@@ -186,7 +194,10 @@ describe('hostile input: shaders three would choke on', () => {
 
   it("takes a custom uniform's shape from the linked program: el.uniforms.tint = 1 for a vec3 is refused", async () => {
     const { page, log } = await openElements();
-    await addScene(page, inline(`uniform vec3 tint;\nvoid main() { gl_FragColor = vec4(tint, 1.0); }`, 'style="width: 8px; height: 8px"'));
+    await addScene(
+      page,
+      inline(`uniform vec3 tint;\nvoid main() { gl_FragColor = vec4(tint, 1.0); }`, 'style="width: 8px; height: 8px"'),
+    );
     const values = await page.evaluate(async () => {
       const scene = document.querySelector('raylab-scene');
       scene.uniforms.tint = 1; // no value was set yet: still a vec3
@@ -197,8 +208,12 @@ describe('hostile input: shaders three would choke on', () => {
     });
     // A name the shader does not read is not drawn, but kept for a shader that does.
     expect(values).toEqual({ first: null, then: [1, 0, 0], nothing: 2 });
-    expect(log.warnings.filter((w) => /ignoring uniforms\.tint = 1 \(want a value for vec3 tint/.test(w))).toHaveLength(1);
-    expect(log.warnings.filter((w) => /ignoring uniforms\.nothing = 2 \(the shader has no active uniform/.test(w))).toHaveLength(1);
+    expect(log.warnings.filter((w) => /ignoring uniforms\.tint = 1 \(want a value for vec3 tint/.test(w))).toHaveLength(
+      1,
+    );
+    expect(
+      log.warnings.filter((w) => /ignoring uniforms\.nothing = 2 \(the shader has no active uniform/.test(w)),
+    ).toHaveLength(1);
     await page.close();
   });
 });
@@ -214,7 +229,13 @@ describe('hostile input: values and names', () => {
       scene.uniforms.toString = 2;
       scene.stage.invalidate();
       await new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)));
-      return [Object.prototype.value, Object.prototype.isQuaternion, Object.value, Object.prototype.toString.value, {}.value].map(String);
+      return [
+        Object.prototype.value,
+        Object.prototype.isQuaternion,
+        Object.value,
+        Object.prototype.toString.value,
+        {}.value,
+      ].map(String);
     });
     expect(polluted).toEqual(['undefined', 'undefined', 'undefined', 'undefined', 'undefined']);
     expect(log.warnings.filter((w) => /ignoring uniforms\.(__proto__|constructor|toString)/.test(w))).toHaveLength(3);
@@ -238,7 +259,9 @@ describe('hostile input: values and names', () => {
       }
     });
     expect(thrown).toBeNull();
-    expect(log.warnings.filter((w) => /ignoring uniforms\.level = (10n|\[object Object\]|object)/.test(w))).toHaveLength(2);
+    expect(
+      log.warnings.filter((w) => /ignoring uniforms\.level = (10n|\[object Object\]|object)/.test(w)),
+    ).toHaveLength(2);
     await page.close();
   });
 
@@ -247,7 +270,10 @@ describe('hostile input: values and names', () => {
     const { page, log, ready } = await openDemo('primitives', `?${bad.join('&')}&size=64x36`);
     expect(bad.filter((param) => !log.warnings.some((w) => w.includes(`ignoring ?${param}`)))).toEqual([]);
     expect(ready).toMatchObject({ frame: 0, errors: [] });
-    const state = await page.evaluate(() => ({ scale: window.raylab.stage.resolutionScale, steps: window.raylab.quality.values.steps }));
+    const state = await page.evaluate(() => ({
+      scale: window.raylab.stage.resolutionScale,
+      steps: window.raylab.quality.values.steps,
+    }));
     expect(state).toEqual({ scale: 1, steps: 96 }); // balanced's
     await page.close();
   });
@@ -384,7 +410,8 @@ describe('hostile input: failures that must not stick', () => {
     await page.goto(`${siteUrl}${demoPath('sphere')}`, { waitUntil: 'load' });
     await pageReady(page);
     await page.click('.edit-button');
-    for (let i = 0; i < 50 && !log.warnings.some((w) => /the editor did not open/.test(w)); i++) await new Promise((r) => setTimeout(r, 100));
+    for (let i = 0; i < 50 && !log.warnings.some((w) => /the editor did not open/.test(w)); i++)
+      await new Promise((r) => setTimeout(r, 100));
     await new Promise((r) => setTimeout(r, 200));
     expect(await page.evaluate(() => window.__gl.rejections)).toEqual([]);
     expect(log.warnings.some((w) => /the editor did not open/.test(w))).toBe(true);
@@ -424,20 +451,26 @@ describe('hostile input: context loss edges', () => {
       const { stage } = window.raylab;
       const gl = stage.renderer.getContext();
       const ext = gl.getExtension('WEBGL_lose_context');
-      const restored = new Promise((r) => stage.glCanvas.addEventListener('webglcontextrestored', r, { once: true }));
-      const lost = new Promise((r) => stage.glCanvas.addEventListener('webglcontextlost', r, { once: true }));
+      const restored = new Promise((r) =>
+        stage.renderer.domElement.addEventListener('webglcontextrestored', r, { once: true }),
+      );
+      const lost = new Promise((r) =>
+        stage.renderer.domElement.addEventListener('webglcontextlost', r, { once: true }),
+      );
       ext.loseContext();
       await lost;
       await new Promise((r) => setTimeout(r, 50)); // restoring is allowed once the event's dispatch is over
       let thrown = null;
       try {
-        // eslint-disable-next-line no-new-func
         await new Function('stage', whileLost)(stage);
       } catch (error) {
         thrown = error.message;
       }
       ext.restoreContext();
-      await Promise.race([restored, new Promise((_, reject) => setTimeout(() => reject(new Error('not restored')), 5000))]);
+      await Promise.race([
+        restored,
+        new Promise((_, reject) => setTimeout(() => reject(new Error('not restored')), 5000)),
+      ]);
       await stage.nextFrame();
       await stage.nextFrame();
       return { thrown, animated: stage.animated, errors: stage.errors.length };
@@ -452,7 +485,8 @@ describe('hostile input: context loss edges', () => {
         return this.isContextLost() ? null : create.call(this);
       };
       proto.beginQuery = function (target, query) {
-        if (query === null) throw new TypeError("Failed to execute 'beginQuery': parameter 2 is not of type 'WebGLQuery'.");
+        if (query === null)
+          throw new TypeError("Failed to execute 'beginQuery': parameter 2 is not of type 'WebGLQuery'.");
         return begin.call(this, target, query);
       };
     };
@@ -478,7 +512,7 @@ describe('hostile input: context loss edges', () => {
       const { stage } = window.raylab;
       if (!stage.renderer.getContext().getExtension('EXT_disjoint_timer_query_webgl2')) return 'no timer queries';
       const gl = stage.renderer.getContext();
-      const timing = stage.timeFramesGpu(3);
+      const timing = (await window.raylab.profile()).timeFramesGpu(stage, 3);
       gl.getExtension('WEBGL_lose_context').loseContext();
       const timeout = new Promise((r) => setTimeout(() => r('still polling'), 2000));
       return Promise.race([timing.then((t) => (t === null ? 'null' : 'times')), timeout]);
@@ -521,7 +555,10 @@ describe('hostile input: capture determinism', () => {
   it.each(['pathtrace', 'methods'])('%s under ?t=1 without ?spp stops at the samples ready reported', async (slug) => {
     const { page, ready } = await openDemo(slug, '?t=1&size=96x54');
     await new Promise((r) => setTimeout(r, 500)); // main drew ~20 more frames in this time
-    const after = await page.evaluate(() => ({ samples: window.raylab.stage.samples, frames: window.raylab.stage.framesDrawn }));
+    const after = await page.evaluate(() => ({
+      samples: window.raylab.stage.samples,
+      frames: window.raylab.stage.framesDrawn,
+    }));
     expect(after.samples).toBe(ready.samples);
     expect(after.frames).toBe(1);
     await page.close();

@@ -1,12 +1,12 @@
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { launchBrowser } from '../helpers/capture.js';
+import { launchBrowser } from '../../src/testing/capture.js';
 import { mulberry32 } from '../helpers/random.js';
 import { f32, pack, runChecked, sci } from '../helpers/numerics.js';
 import * as sdf from '../helpers/sdf64.js';
 import * as smin from '../helpers/smin64.js';
 import { nearestSample, sampleSurface } from '../helpers/surface64.js';
 
-// Distances, continued (issue #5): the CSG operators (shaders/csg/) and the domain operators
+// Distances, continued (test/NUMERICS.md): the CSG operators (shaders/csg/) and the domain operators
 // (shaders/domain/) that claim to keep a distance bound, on the GPU against float64. A bound
 // must never exceed the true distance (float64: analytic where there is a formula, else the
 // nearest of a dense set of surface points, see test/helpers/surface64.js) and must be
@@ -87,8 +87,16 @@ const OPERATORS = [
   { name: 'opIntersection', glsl: 'opIntersection(a, b)', field: (a, b) => Math.max(a, b) },
   { name: 'opSubtraction', glsl: 'opSubtraction(a, b)', field: (a, b) => Math.max(a, -b) },
   { name: 'opSmoothUnion', glsl: `opSmoothUnion(a, b, ${K})`, field: (a, b) => smin.sminQuadratic(a, b, K) },
-  { name: 'opSmoothIntersection', glsl: `opSmoothIntersection(a, b, ${K})`, field: (a, b) => -smin.sminQuadratic(-a, -b, K) },
-  { name: 'opSmoothSubtraction', glsl: `opSmoothSubtraction(a, b, ${K})`, field: (a, b) => -smin.sminQuadratic(-a, b, K) },
+  {
+    name: 'opSmoothIntersection',
+    glsl: `opSmoothIntersection(a, b, ${K})`,
+    field: (a, b) => -smin.sminQuadratic(-a, -b, K),
+  },
+  {
+    name: 'opSmoothSubtraction',
+    glsl: `opSmoothSubtraction(a, b, ${K})`,
+    field: (a, b) => -smin.sminQuadratic(-a, b, K),
+  },
 ];
 
 const csgKernel = (ops) => `
@@ -121,9 +129,12 @@ describe('CSG operators keep a bound', () => {
           const d = nearestSample(samples, p);
           expect(Math.sign(f) === Math.sign(g) || Math.abs(g) < 1e-6, `${op.name} sign at ${p}`).toBe(true);
           worst = Math.max(worst, Math.abs(f) - d);
-          if (op.name === 'opUnion' && dA(p) > 0 && dB(p) > 0) exact = Math.max(exact, Math.abs(f - g) / Math.max(Math.abs(g), 0.1));
+          if (op.name === 'opUnion' && dA(p) > 0 && dB(p) > 0)
+            exact = Math.max(exact, Math.abs(f - g) / Math.max(Math.abs(g), 0.1));
         });
-        lines.push(`${op.name}: max |f| - d ${sci(worst)} (${samples.length / 3} surface samples)${op.name === 'opUnion' ? `, outside both within ${sci(exact)} of min(dA, dB)` : ''}`);
+        lines.push(
+          `${op.name}: max |f| - d ${sci(worst)} (${samples.length / 3} surface samples)${op.name === 'opUnion' ? `, outside both within ${sci(exact)} of min(dA, dB)` : ''}`,
+        );
         expect(worst, op.name).toBeLessThanOrEqual(1e-6);
         if (op.name === 'opUnion') expect(exact).toBeLessThan(1e-5);
       });
@@ -220,7 +231,15 @@ const repeatRef = (p, limit = null) => {
       for (let k = -1; k <= 1; k++) {
         let n = [base[0] + i, base[1] + j, base[2] + k];
         if (limit) n = n.map((v, a) => Math.min(Math.max(v, -limit[a]), limit[a]));
-        best = Math.min(best, Math.hypot(...sub(p, n.map((v, a) => v * REPEAT[a]))) - SPHERE_R);
+        best = Math.min(
+          best,
+          Math.hypot(
+            ...sub(
+              p,
+              n.map((v, a) => v * REPEAT[a]),
+            ),
+          ) - SPHERE_R,
+        );
       }
     }
   }
@@ -245,7 +264,10 @@ const DOMAIN = [
     name: 'opMirror',
     glsl: `return vec4(sdSphere(opMirror(p, vec3(${MIRROR_N.join(', ')})) - vec3(${MIRROR_C.join(', ')}), 0.4));`,
     ref: (p) => {
-      const c2 = sub(MIRROR_C, MIRROR_N.map((v) => 2 * dot(MIRROR_C, MIRROR_N) * v));
+      const c2 = sub(
+        MIRROR_C,
+        MIRROR_N.map((v) => 2 * dot(MIRROR_C, MIRROR_N) * v),
+      );
       return Math.min(Math.hypot(...sub(p, MIRROR_C)), Math.hypot(...sub(p, c2))) - 0.4;
     },
     region: 2,
@@ -349,7 +371,11 @@ vec3 rotation(int which, float a, vec3 axis, vec3 v) {
   if (which == 3) return vec3(rotate2D(a) * v.xy, v.z);
   return rotateAxis(axis, a) * v;
 }`;
-  const ranges = [[-Math.PI, Math.PI], [1e3, 1e4], [1e4, 1e5]];
+  const ranges = [
+    [-Math.PI, Math.PI],
+    [1e3, 1e4],
+    [1e4, 1e5],
+  ];
   const angle = (random, [lo, hi]) => f32(between(random, lo, hi) * (random() < 0.5 ? -1 : 1));
 
   it('the matrices are orthonormal: |R u| = |u| and R u . R v = u . v to float32 rounding, at any angle', async () => {
@@ -359,12 +385,18 @@ vec3 rotation(int which, float a, vec3 axis, vec3 v) {
     const rows = [];
     const vs = [];
     for (let i = 0; i < count; i++) {
-      rows.push([...unit(random).map((x) => f32(x * between(random, 0.5, 2))), angle(random, ranges[Math.floor(i / 5) % 3])]);
+      rows.push([
+        ...unit(random).map((x) => f32(x * between(random, 0.5, 2))),
+        angle(random, ranges[Math.floor(i / 5) % 3]),
+      ]);
       vs.push(unit(random).map(f32));
     }
     const axes = rows.map(() => unit(random).map(f32));
     const glsl = `${requires}
-const vec3 AXES[3] = vec3[3](${axes.slice(0, 3).map((a) => `vec3(${a.join(', ')})`).join(', ')});
+const vec3 AXES[3] = vec3[3](${axes
+      .slice(0, 3)
+      .map((a) => `vec3(${a.join(', ')})`)
+      .join(', ')});
 vec4 kernel(vec4 a, vec4 b, int index) {
   vec3 axis = AXES[index % 3];
   vec3 u = rotation(index % 5, a.w, axis, a.xyz);
@@ -378,17 +410,23 @@ vec4 kernel(vec4 a, vec4 b, int index) {
       const v = vs[i];
       const lu = Math.hypot(...u);
       const lv = Math.hypot(...v);
-      const e = Math.max(Math.abs(out[4 * i] - lu) / lu, Math.abs(out[4 * i + 1] - lv) / lv, Math.abs(out[4 * i + 2] - dot(u, v)) / (lu * lv));
+      const e = Math.max(
+        Math.abs(out[4 * i] - lu) / lu,
+        Math.abs(out[4 * i + 1] - lv) / lv,
+        Math.abs(out[4 * i + 2] - dot(u, v)) / (lu * lv),
+      );
       const name = ROTATIONS[i % 5];
       worst[name] = Math.max(worst[name], e);
     });
-    console.log(`rotations, orthonormality (worst relative error of |Ru|, |Rv|, Ru.Rv): ${ROTATIONS.map((n) => `${n} ${sci(worst[n])}`).join(', ')}`);
+    console.log(
+      `rotations, orthonormality (worst relative error of |Ru|, |Rv|, Ru.Rv): ${ROTATIONS.map((n) => `${n} ${sci(worst[n])}`).join(', ')}`,
+    );
     for (const n of ROTATIONS) expect(worst[n], n).toBeLessThan(5e-7);
   });
 
   it('the angle is as accurate as the GPU sin and cos: sdBox(R p) against exact-angle float64', async () => {
     const lines = [];
-    // The angle error documented in the headers (radians, SwiftShader, with some margin):
+    // The angle error documented in test/NUMERICS.md (radians, SwiftShader, with some margin):
     // 1.1e-5 measured for |a| <= pi (1.9e-4 before cos and sin were rescaled), 5.3e-4 to 1e4,
     // 4.5e-3 to 1e5, where the float32 angle itself is only good to 2^-7.
     const allowed = [3e-5, 1e-3, 1e-2];
@@ -416,7 +454,9 @@ vec4 kernel(vec4 a, vec4 b, int index) {
         // A rotation by a + e moves p by at most e |p|, and sdBox is 1-Lipschitz.
         worst[name] = Math.max(worst[name], (Math.abs(out[4 * i] - d) - 1e-6) / Math.hypot(...p));
       });
-      lines.push(`|a| in [${range[0].toFixed(0)}, ${range[1].toFixed(0)}]: ${ROTATIONS.map((n) => `${n} ${sci(worst[n])}`).join(', ')}`);
+      lines.push(
+        `|a| in [${range[0].toFixed(0)}, ${range[1].toFixed(0)}]: ${ROTATIONS.map((n) => `${n} ${sci(worst[n])}`).join(', ')}`,
+      );
       for (const n of ROTATIONS) expect(worst[n], `${n}, |a| up to ${range[1]}`).toBeLessThan(allowed[r]);
     }
     console.log(`rotations, effective angle error (|f - d| / |p|): ${lines.join('; ')}`);
@@ -434,7 +474,12 @@ const A = BEND_K * RMAX;
 // the operator norm is what bounds the gradient: 1 + k rmax for the bend (a rank-one shear
 // of the slice), (a + sqrt(a^2 + 4)) / 2 for the twist (a shear with unit diagonal).
 const FACTORS = {
-  opTwist: { claimed: Math.sqrt(1 + A * A), correct: (A + Math.sqrt(A * A + 4)) / 2, centre: [1, 0, 0], rho: (p) => Math.hypot(p[0], p[2]) },
+  opTwist: {
+    claimed: Math.sqrt(1 + A * A),
+    correct: (A + Math.sqrt(A * A + 4)) / 2,
+    centre: [1, 0, 0],
+    rho: (p) => Math.hypot(p[0], p[2]),
+  },
   opBend: { claimed: Math.sqrt(1 + A * A), correct: 1 + A, centre: [0, -1, 0], rho: (p) => Math.hypot(p[0], p[1]) },
 };
 const twist64 = (p) => {
@@ -487,7 +532,9 @@ vec4 f4(vec3 p) {
         const d = nearestSample(samples, p);
         for (const k of [0, 1]) if (f[i][k] > 0) over[k] = Math.max(over[k], f[i][k] - d);
       });
-      console.log(`${name} (k rmax = ${A}): divided by ${correct.toFixed(4)}: Lipschitz ${worst[0].toFixed(4)}, max f - d ${sci(over[0])}; by sqrt(1 + (k rmax)^2) = ${claimed.toFixed(4)}: Lipschitz ${worst[1].toFixed(4)}, max f - d ${sci(over[1])}`);
+      console.log(
+        `${name} (k rmax = ${A}): divided by ${correct.toFixed(4)}: Lipschitz ${worst[0].toFixed(4)}, max f - d ${sci(over[0])}; by sqrt(1 + (k rmax)^2) = ${claimed.toFixed(4)}: Lipschitz ${worst[1].toFixed(4)}, max f - d ${sci(over[1])}`,
+      );
       expect(worst[0]).toBeLessThanOrEqual(1.0001);
       expect(over[0]).toBeLessThanOrEqual(1e-6);
       // The documented failure of the old divisor.

@@ -1,13 +1,13 @@
 import fs from 'node:fs';
 import path from 'node:path';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { launchBrowser } from '../helpers/capture.js';
-import { ROOT } from '../helpers/site.js';
+import { launchBrowser } from '../../src/testing/capture.js';
+import { ROOT } from '../../src/testing/site.js';
 import { mulberry32 } from '../helpers/random.js';
 import { allFinite, f32, pack, runChecked, sci, unitVector } from '../helpers/numerics.js';
 import * as sdf from '../helpers/sdf64.js';
 
-// Degenerate input (issue #5): zero-size shapes, zero vectors to normalise, a field of view
+// Degenerate input (test/NUMERICS.md): zero-size shapes, zero vectors to normalise, a field of view
 // of 0 or 180 degrees, a 1 x 1 canvas, the mouse outside the canvas. Nothing may give NaN
 // or Inf; where there is a right answer (a zero-size box is a point), it must be given.
 
@@ -21,26 +21,69 @@ afterAll(async () => {
   await browser?.close();
 });
 
-const dot = (a, b) => a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-
 describe('zero-size shapes', () => {
   // Each: the call at p = a.xyz with its parameters in b (read from the input texture, so that
   // the compiler cannot fold the degenerate case away), and the float64 answer.
   const A = [0.3, -0.2, 0.5];
   const CASES = [
     { name: 'sdBox, b = 0', glsl: 'sdBox(p, b.xyz)', q: [0, 0, 0], ref: (p) => Math.hypot(...p) },
-    { name: 'sdBox, b = (1, 0, 0)', glsl: 'sdBox(p, b.xyz)', q: [1, 0, 0], ref: (p) => sdf.segment3(p, [-1, 0, 0], [1, 0, 0]) },
+    {
+      name: 'sdBox, b = (1, 0, 0)',
+      glsl: 'sdBox(p, b.xyz)',
+      q: [1, 0, 0],
+      ref: (p) => sdf.segment3(p, [-1, 0, 0], [1, 0, 0]),
+    },
     { name: 'sdRoundBox, b = r = 0', glsl: 'sdRoundBox(p, b.xyz, b.w)', q: [0, 0, 0, 0], ref: (p) => Math.hypot(...p) },
-    { name: 'sdRoundBox, b = r = 0.2', glsl: 'sdRoundBox(p, b.xyz, b.w)', q: [0.2, 0.2, 0.2, 0.2], ref: (p) => Math.hypot(...p) - 0.2 },
-    { name: 'sdCapsule, a = b, r = 0', glsl: 'sdCapsule(p, b.xyz, b.xyz, b.w)', q: [...A, 0], ref: (p) => Math.hypot(p[0] - A[0], p[1] - A[1], p[2] - A[2]) },
-    { name: 'sdCapsule, a = b, r = 0.4', glsl: 'sdCapsule(p, b.xyz, b.xyz, b.w)', q: [...A, 0.4], ref: (p) => Math.hypot(p[0] - A[0], p[1] - A[1], p[2] - A[2]) - 0.4 },
+    {
+      name: 'sdRoundBox, b = r = 0.2',
+      glsl: 'sdRoundBox(p, b.xyz, b.w)',
+      q: [0.2, 0.2, 0.2, 0.2],
+      ref: (p) => Math.hypot(...p) - 0.2,
+    },
+    {
+      name: 'sdCapsule, a = b, r = 0',
+      glsl: 'sdCapsule(p, b.xyz, b.xyz, b.w)',
+      q: [...A, 0],
+      ref: (p) => Math.hypot(p[0] - A[0], p[1] - A[1], p[2] - A[2]),
+    },
+    {
+      name: 'sdCapsule, a = b, r = 0.4',
+      glsl: 'sdCapsule(p, b.xyz, b.xyz, b.w)',
+      q: [...A, 0.4],
+      ref: (p) => Math.hypot(p[0] - A[0], p[1] - A[1], p[2] - A[2]) - 0.4,
+    },
     { name: 'sdSphere, r = 0', glsl: 'sdSphere(p, b.x)', q: [0], ref: (p) => Math.hypot(...p) },
-    { name: 'sdCappedCylinder, h = r = 0', glsl: 'sdCappedCylinder(p, b.x, b.y)', q: [0, 0], ref: (p) => Math.hypot(...p) },
-    { name: 'sdCappedCylinder, h = 0 (a disk)', glsl: 'sdCappedCylinder(p, b.x, b.y)', q: [0, 0.5], ref: (p) => Math.hypot(Math.max(Math.hypot(p[0], p[2]) - 0.5, 0), p[1]) },
-    { name: 'sdCappedCone, r1 = r2 = 0 (a segment)', glsl: 'sdCappedCone(p, b.x, b.y, b.z)', q: [0.5, 0, 0], ref: (p) => sdf.segment3(p, [0, -0.5, 0], [0, 0.5, 0]) },
-    { name: 'sdCappedCone, h = 0, r1 = 0.5, r2 = 0 (a disk)', glsl: 'sdCappedCone(p, b.x, b.y, b.z)', q: [0, 0.5, 0], ref: (p) => Math.hypot(Math.max(Math.hypot(p[0], p[2]) - 0.5, 0), p[1]) },
+    {
+      name: 'sdCappedCylinder, h = r = 0',
+      glsl: 'sdCappedCylinder(p, b.x, b.y)',
+      q: [0, 0],
+      ref: (p) => Math.hypot(...p),
+    },
+    {
+      name: 'sdCappedCylinder, h = 0 (a disk)',
+      glsl: 'sdCappedCylinder(p, b.x, b.y)',
+      q: [0, 0.5],
+      ref: (p) => Math.hypot(Math.max(Math.hypot(p[0], p[2]) - 0.5, 0), p[1]),
+    },
+    {
+      name: 'sdCappedCone, r1 = r2 = 0 (a segment)',
+      glsl: 'sdCappedCone(p, b.x, b.y, b.z)',
+      q: [0.5, 0, 0],
+      ref: (p) => sdf.segment3(p, [0, -0.5, 0], [0, 0.5, 0]),
+    },
+    {
+      name: 'sdCappedCone, h = 0, r1 = 0.5, r2 = 0 (a disk)',
+      glsl: 'sdCappedCone(p, b.x, b.y, b.z)',
+      q: [0, 0.5, 0],
+      ref: (p) => Math.hypot(Math.max(Math.hypot(p[0], p[2]) - 0.5, 0), p[1]),
+    },
     { name: 'sdTorus, t = 0', glsl: 'sdTorus(p, b.xy)', q: [0, 0], ref: (p) => Math.hypot(...p) },
-    { name: 'sdTorus, tube 0 (a circle)', glsl: 'sdTorus(p, b.xy)', q: [0.6, 0], ref: (p) => Math.hypot(Math.hypot(p[0], p[2]) - 0.6, p[1]) },
+    {
+      name: 'sdTorus, tube 0 (a circle)',
+      glsl: 'sdTorus(p, b.xy)',
+      q: [0.6, 0],
+      ref: (p) => Math.hypot(Math.hypot(p[0], p[2]) - 0.6, p[1]),
+    },
     { name: 'sdLink, all 0', glsl: 'sdLink(p, b.x, b.y, b.z)', q: [0, 0, 0], ref: (p) => Math.hypot(...p) },
     { name: 'sdOctahedron, s = 0', glsl: 'sdOctahedron(p, b.x)', q: [0], ref: (p) => Math.hypot(...p) },
     { name: 'sdHexPrism, h = 0', glsl: 'sdHexPrism(p, b.xy)', q: [0, 0], ref: (p) => Math.hypot(...p) },
@@ -70,15 +113,31 @@ vec4 kernel(vec4 a, vec4 b, int index) { return vec4(f(int(a.w), a.xyz, b), 0.0,
       const p = row.slice(0, 3);
       worst[which] = Math.max(worst[which], Math.abs(out[4 * i] - CASES[which].ref(p)));
     });
-    console.log(`zero-size shapes (worst absolute error): ${CASES.map((c, i) => `${c.name} ${sci(worst[i])}`).join('; ')}`);
+    console.log(
+      `zero-size shapes (worst absolute error): ${CASES.map((c, i) => `${c.name} ${sci(worst[i])}`).join('; ')}`,
+    );
     CASES.forEach((c, i) => expect(worst[i], c.name).toBeLessThan(2e-6));
   });
 
   it('every primitive stays finite and right far out, to |p| = 1e18 (length() overflows past ~1.8e19)', async () => {
-    const calls = ['sdSphere(p, 1.0)', 'sdBox(p, vec3(1.0))', 'sdRoundBox(p, vec3(1.0), 0.2)', 'sdCapsule(p, vec3(0.0), vec3(1.0), 0.1)', 'sdCappedCylinder(p, 1.0, 0.5)', 'sdCappedCone(p, 1.0, 0.5, 0.2)', 'sdTorus(p, vec2(1.0, 0.2))', 'sdLink(p, 0.5, 0.4, 0.1)', 'sdOctahedron(p, 1.0)', 'sdHexPrism(p, vec2(0.5, 1.0))', 'sdEllipsoid(p, vec3(1.0, 0.5, 0.2))', 'sdPlane(p, vec3(0.0, 1.0, 0.0), 0.0)'];
+    const calls = [
+      'sdSphere(p, 1.0)',
+      'sdBox(p, vec3(1.0))',
+      'sdRoundBox(p, vec3(1.0), 0.2)',
+      'sdCapsule(p, vec3(0.0), vec3(1.0), 0.1)',
+      'sdCappedCylinder(p, 1.0, 0.5)',
+      'sdCappedCone(p, 1.0, 0.5, 0.2)',
+      'sdTorus(p, vec2(1.0, 0.2))',
+      'sdLink(p, 0.5, 0.4, 0.1)',
+      'sdOctahedron(p, 1.0)',
+      'sdHexPrism(p, vec2(0.5, 1.0))',
+      'sdEllipsoid(p, vec3(1.0, 0.5, 0.2))',
+      'sdPlane(p, vec3(0.0, 1.0, 0.0), 0.0)',
+    ];
     const random = mulberry32(1620);
     const rows = [];
-    for (const scale of [1e6, 1e12, 1e18]) for (let i = 0; i < 50; i++) rows.push(unitVector(random).map((v) => f32(v * scale)));
+    for (const scale of [1e6, 1e12, 1e18])
+      for (let i = 0; i < 50; i++) rows.push(unitVector(random).map((v) => f32(v * scale)));
     const glsl = `
 ${['sdBox', 'sdRoundBox', 'sdCapsule', 'sdSphere', 'sdCappedCylinder', 'sdCappedCone', 'sdTorus', 'sdLink', 'sdOctahedron', 'sdHexPrism', 'sdEllipsoid', 'sdPlane'].map((n) => `#pragma glslify: ${n} = require('../shaders/sdf/${n}.glsl')`).join('\n')}
 float f(int which, vec3 p) {
@@ -87,7 +146,11 @@ ${calls.map((c, i) => `  if (which == ${i}) return ${c};`).join('\n')}
 }
 vec4 kernel(vec4 a, vec4 b, int index) { return vec4(f(int(b.x), a.xyz), 0.0, 0.0, 0.0); }`;
     const all = calls.flatMap((_, which) => rows.map((p) => [p, which]));
-    const out = await runChecked(page, { glsl, count: all.length, inputs: [pack(all.map((r) => r[0])), pack(all.map((r) => [r[1]]))] });
+    const out = await runChecked(page, {
+      glsl,
+      count: all.length,
+      inputs: [pack(all.map((r) => r[0])), pack(all.map((r) => [r[1]]))],
+    });
     all.forEach(([p, which], i) => {
       const f = out[4 * i];
       expect(Number.isFinite(f), `${calls[which]} at |p| = ${Math.hypot(...p)}`).toBe(true);
@@ -118,10 +181,19 @@ vec4 kernel(vec4 a, vec4 b, int index) {
   return vec4(rotateAxis(zero, 1.0) * p, 0.0);
 }`,
       count: 400,
-      inputs: [pack(Array.from({ length: 400 }, (_, i) => (i < 8 ? [0, 0, 0] : [Math.sin(i), Math.cos(i * 1.3), Math.sin(i * 0.7)].map(f32)))), pack(Array.from({ length: 400 }, () => [0, 0, 0, 1e-20]))],
+      inputs: [
+        pack(
+          Array.from({ length: 400 }, (_, i) =>
+            i < 8 ? [0, 0, 0] : [Math.sin(i), Math.cos(i * 1.3), Math.sin(i * 0.7)].map(f32),
+          ),
+        ),
+        pack(Array.from({ length: 400 }, () => [0, 0, 0, 1e-20])),
+      ],
     });
     const bad = [];
-    for (let i = 0; i < out.length; i++) if (!Number.isFinite(out[i])) bad.push(`case ${Math.floor(i / 4) % 4} component ${i % 4} at texel ${Math.floor(i / 4)}`);
+    for (let i = 0; i < out.length; i++)
+      if (!Number.isFinite(out[i]))
+        bad.push(`case ${Math.floor(i / 4) % 4} component ${i % 4} at texel ${Math.floor(i / 4)}`);
     expect(bad.slice(0, 5)).toEqual([]);
     expect(out[0]).toBeCloseTo(-0.2, 6); // -min(r) at the centre
   });
@@ -138,9 +210,22 @@ const CAMERA = `
 describe('camera chunks at the extremes', () => {
   it('cameraRay: field of view 0, 1e-10, 179, 180, 1000 and -5 degrees, resolution 1 x 1 and 0 x 0: a unit ray', async () => {
     const fovs = [0, 1e-10, 0.001, 45, 179, 180, 1000, -5];
-    const resolutions = [[1, 1], [0, 0], [1, 1000], [4096, 1]];
+    const resolutions = [
+      [1, 1],
+      [0, 0],
+      [1, 1000],
+      [4096, 1],
+    ];
     const rows = [];
-    for (const fov of fovs) for (const [w, h] of resolutions) for (const frag of [[0.5, 0.5], [0, 0], [w, h], [-3, 7]]) rows.push([fov, w, h, 0], frag);
+    for (const fov of fovs)
+      for (const [w, h] of resolutions)
+        for (const frag of [
+          [0.5, 0.5],
+          [0, 0],
+          [w, h],
+          [-3, 7],
+        ])
+          rows.push([fov, w, h, 0], frag);
     const pairs = rows.filter((_, i) => i % 2 === 0);
     const frags = rows.filter((_, i) => i % 2 === 1);
     const out = await runChecked(page, {
@@ -153,7 +238,10 @@ vec4 kernel(vec4 a, vec4 b, int index) {
       inputs: [pack(pairs), pack(frags)],
     });
     expect(allFinite(out)).toBe(true);
-    for (let i = 0; i < pairs.length; i++) expect(Math.abs(out[4 * i + 3] - 1), `fov ${pairs[i][0]}, resolution ${pairs[i][1]}x${pairs[i][2]}`).toBeLessThan(1e-6);
+    for (let i = 0; i < pairs.length; i++)
+      expect(Math.abs(out[4 * i + 3] - 1), `fov ${pairs[i][0]}, resolution ${pairs[i][1]}x${pairs[i][2]}`).toBeLessThan(
+        1e-6,
+      );
   });
 
   it('lookAt: eye = target, looking straight up or down, any roll: a finite basis; orthonormality measured near the poles', async () => {
@@ -168,10 +256,15 @@ vec4 kernel(vec4 a, vec4 b, int index) {
       const roll = i % 3 === 0 ? f32(random() * 6.3) : 0;
       const up = [Math.sin(roll), Math.cos(roll), 0];
       const side = [Math.cos(roll), -Math.sin(roll), 0];
-      const forward = [0, 1, 2].map((k) => sign * Math.cos(e) * up[k] + Math.sin(e) * (Math.cos(az) * side[k] + Math.sin(az) * (k === 2 ? 1 : 0)));
+      const forward = [0, 1, 2].map(
+        (k) => sign * Math.cos(e) * up[k] + Math.sin(e) * (Math.cos(az) * side[k] + Math.sin(az) * (k === 2 ? 1 : 0)),
+      );
       const eye = unitVector(random).map((v) => f32(v * 3));
       const target = i % 50 === 0 ? eye : eye.map((v, k) => f32(v + forward[k] * 2));
-      rows.push([[...eye, roll], [...target, e]]);
+      rows.push([
+        [...eye, roll],
+        [...target, e],
+      ]);
     }
     const out = await runChecked(page, {
       glsl: `${CAMERA}
@@ -190,7 +283,13 @@ vec4 kernel(vec4 a, vec4 b, int index) {
     expect(allFinite(out)).toBe(true);
     // Orthonormality by angle from the pole: the right axis is a normalised cross product
     // of two nearly parallel vectors, so it loses accuracy as 6e-8 / e.
-    const bands = [[0, 1e-6], [1e-6, 1e-5], [1e-5, 1e-4], [1e-4, 1e-3], [1e-3, 1]];
+    const bands = [
+      [0, 1e-6],
+      [1e-6, 1e-5],
+      [1e-5, 1e-4],
+      [1e-4, 1e-3],
+      [1e-3, 1],
+    ];
     const worst = bands.map(() => 0);
     let forwardWorst = 0;
     rows.forEach((r, i) => {
@@ -199,7 +298,9 @@ vec4 kernel(vec4 a, vec4 b, int index) {
       worst[b] = Math.max(worst[b], out[4 * i]);
       forwardWorst = Math.max(forwardWorst, 1 - out[4 * i + 1]);
     });
-    console.log(`lookAt: worst |m^T m - I| by angle from the pole: ${bands.map(([lo, hi], b) => `[${lo}, ${hi}) ${sci(worst[b])}`).join(', ')}; forward off by ${sci(forwardWorst)}`);
+    console.log(
+      `lookAt: worst |m^T m - I| by angle from the pole: ${bands.map(([lo, hi], b) => `[${lo}, ${hi}) ${sci(worst[b])}`).join(', ')}; forward off by ${sci(forwardWorst)}`,
+    );
     // Far from the poles the basis is orthonormal to float32 rounding.
     expect(worst[4]).toBeLessThan(1e-6);
     // Every basis is usable (within 0.1 of orthonormal) even at the poles; see the report.
@@ -213,8 +314,21 @@ vec4 kernel(vec4 a, vec4 b, int index) {
 // canvas (it keeps moving while a drag is captured): no NaN or Inf in gl_FragColor. The
 // scene's uniforms become globals set by the kernel; its own uniforms take their defaults.
 
-const DEMO_UNIFORMS = { marching: { showSteps: 0 }, methods: { method: -1 }, noise: { octaves: 6, lacunarity: 2.0, gain: 0.5 } };
-const MICE = [[0, 0], [0.6, 0.5], [-0.5, -0.5], [1.5, 1.5], [-3, 0.5], [0.5, -3], [8, 8], [0.5, 20]];
+const DEMO_UNIFORMS = {
+  marching: { showSteps: 0 },
+  methods: { method: -1 },
+  noise: { octaves: 6, lacunarity: 2.0, gain: 0.5 },
+};
+const MICE = [
+  [0, 0],
+  [0.6, 0.5],
+  [-0.5, -0.5],
+  [1.5, 1.5],
+  [-3, 0.5],
+  [0.5, -3],
+  [8, 8],
+  [0.5, 20],
+];
 // (width, height, mouse x, mouse y in canvas units): every mouse at 16 x 9 and at 1 x 1.
 const VIEWS = [16, 1].flatMap((w) => MICE.map(([x, y]) => [w, w === 16 ? 9 : 1, x, y]));
 const TEXELS = 16 * 9; // per view
@@ -264,12 +378,18 @@ describe('demos with the mouse outside the canvas and a 1 x 1 canvas', () => {
     .readdirSync(path.join(ROOT, 'demos'), { withFileTypes: true })
     .filter((d) => d.isDirectory() && fs.existsSync(path.join(ROOT, 'demos', d.name, 'scene.glsl')))
     .map((d) => d.name)
-    .filter((slug) => /uniform\s+vec4\s+mouse/.test(fs.readFileSync(path.join(ROOT, 'demos', slug, 'scene.glsl'), 'utf8')));
+    .filter((slug) =>
+      /uniform\s+vec4\s+mouse/.test(fs.readFileSync(path.join(ROOT, 'demos', slug, 'scene.glsl'), 'utf8')),
+    );
 
   it(`no NaN or Inf in any pixel (${slugs.length} demos)`, async () => {
     const bad = [];
     for (const slug of slugs) {
-      const out = await runChecked(page, { glsl: demoKernel(slug), count: TEXELS * VIEWS.length, basedir: path.join(ROOT, 'demos', slug) });
+      const out = await runChecked(page, {
+        glsl: demoKernel(slug),
+        count: TEXELS * VIEWS.length,
+        basedir: path.join(ROOT, 'demos', slug),
+      });
       for (let i = 0; i < out.length; i++) {
         if (!Number.isFinite(out[i])) {
           const texel = Math.floor(i / 4);

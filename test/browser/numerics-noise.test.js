@@ -1,10 +1,10 @@
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { launchBrowser } from '../helpers/capture.js';
+import { launchBrowser } from '../../src/testing/capture.js';
 import { mulberry32 } from '../helpers/random.js';
 import { chiSquareUniform, f32, pack, runChecked, sci } from '../helpers/numerics.js';
 import * as noise from '../helpers/noise64.js';
 
-// Hash and noise (issue #5). Each hash over a 256 x 256 integer lattice at offsets 0, 1e3,
+// Hash and noise (test/NUMERICS.md). Each hash over a 256 x 256 integer lattice at offsets 0, 1e3,
 // 1e5 and 1e6 (still exact integers in float32): at least 99% distinct values, and a 64-bin
 // chi-square test of uniformity with p > 0.01 (p from the regularized incomplete gamma
 // function, test/helpers/numerics.js). The classic fract(sin(dot(p, (12.9898, 78.233))) *
@@ -40,7 +40,9 @@ vec4 kernel(vec4 a, vec4 b, int index) {
 }`,
     count: LATTICE * OFFSETS.length,
   });
-  return OFFSETS.map((_, o) => [0, 1, 2, 3].map((c) => Array.from({ length: LATTICE }, (_, n) => out[4 * (o * LATTICE + n) + c])));
+  return OFFSETS.map((_, o) =>
+    [0, 1, 2, 3].map((c) => Array.from({ length: LATTICE }, (_, n) => out[4 * (o * LATTICE + n) + c])),
+  );
 }
 
 const distinctShare = (values) => new Set(values).size / values.length;
@@ -66,8 +68,15 @@ vec4 h(vec3 p) { return vec4(hash33(p), 0.0); }`,
     name: 'pcg3d (x, y)',
     glsl: `#pragma glslify: pcg3d = require('../shaders/noise/pcg3d.glsl')
 vec4 h(vec3 p) { uvec3 v = pcg3d(uvec3(ivec3(p))); return vec4(v.xxyy >> uvec4(16u, 0u, 16u, 0u) & 0xffffu); }`,
-    channels: (c) => [c[0].map((hi, n) => (hi * 65536 + c[1][n]) / 4294967296), c[2].map((hi, n) => (hi * 65536 + c[3][n]) / 4294967296)],
-    reference: (p) => noise.pcg3d(p[0], p[1], p[2]).slice(0, 2).map((v) => v / 4294967296),
+    channels: (c) => [
+      c[0].map((hi, n) => (hi * 65536 + c[1][n]) / 4294967296),
+      c[2].map((hi, n) => (hi * 65536 + c[3][n]) / 4294967296),
+    ],
+    reference: (p) =>
+      noise
+        .pcg3d(p[0], p[1], p[2])
+        .slice(0, 2)
+        .map((v) => v / 4294967296),
   },
   {
     name: 'pcg3d (z)',
@@ -88,7 +97,9 @@ describe('hashes over a 256 x 256 lattice at offsets 0, 1e3, 1e5, 1e6', () => {
         channels.forEach((values, c) => {
           const share = distinctShare(values);
           const { chi2, p } = chiSquareUniform(values, 64);
-          lines.push(`offset ${offset} ch${c}: ${(share * 100).toFixed(2)}% distinct, chi2 ${chi2.toFixed(1)}, p ${p.toFixed(3)}`);
+          lines.push(
+            `offset ${offset} ch${c}: ${(share * 100).toFixed(2)}% distinct, chi2 ${chi2.toFixed(1)}, p ${p.toFixed(3)}`,
+          );
           expect(share, `${hash.name} offset ${offset}`).toBeGreaterThanOrEqual(0.99);
           expect(p, `${hash.name} offset ${offset}`).toBeGreaterThan(0.01);
         });
@@ -111,7 +122,9 @@ vec4 h(vec3 p) { return vec4(fract(sin(dot(p.xy, vec2(12.9898, 78.233))) * 43758
       const values = lattice[o][0];
       const distinct = new Set(values).size;
       const { p } = chiSquareUniform(values, 64);
-      lines.push(`offset ${offset}: ${distinct} distinct of ${LATTICE} (${((distinct / LATTICE) * 100).toFixed(2)}%), chi-square p ${sci(p)}`);
+      lines.push(
+        `offset ${offset}: ${distinct} distinct of ${LATTICE} (${((distinct / LATTICE) * 100).toFixed(2)}%), chi-square p ${sci(p)}`,
+      );
       return { distinct, p };
     });
     console.log(`sin hash: ${lines.join('; ')}`);
@@ -126,10 +139,38 @@ vec4 h(vec3 p) { return vec4(fract(sin(dot(p.xy, vec2(12.9898, 78.233))) * 43758
 // ---------------------------------------------------------------------------------------
 
 const NOISES = [
-  { name: 'valueNoise2D', dims: 2, lo: 0, hi: 1, ref: (p) => noise.valueNoise2D(p[0], p[1]), lipschitz: 1.875 * Math.SQRT2 },
-  { name: 'valueNoise3D', dims: 3, lo: 0, hi: 1, ref: (p) => noise.valueNoise3D(p[0], p[1], p[2]), lipschitz: 1.875 * Math.sqrt(3) },
-  { name: 'gradientNoise2D', dims: 2, lo: -0.7072, hi: 0.7072, ref: (p) => noise.gradientNoise2D(p[0], p[1]), lipschitz: 4 },
-  { name: 'gradientNoise3D', dims: 3, lo: -0.8661, hi: 0.8661, ref: (p) => noise.gradientNoise3D(p[0], p[1], p[2]), lipschitz: 6 },
+  {
+    name: 'valueNoise2D',
+    dims: 2,
+    lo: 0,
+    hi: 1,
+    ref: (p) => noise.valueNoise2D(p[0], p[1]),
+    lipschitz: 1.875 * Math.SQRT2,
+  },
+  {
+    name: 'valueNoise3D',
+    dims: 3,
+    lo: 0,
+    hi: 1,
+    ref: (p) => noise.valueNoise3D(p[0], p[1], p[2]),
+    lipschitz: 1.875 * Math.sqrt(3),
+  },
+  {
+    name: 'gradientNoise2D',
+    dims: 2,
+    lo: -0.7072,
+    hi: 0.7072,
+    ref: (p) => noise.gradientNoise2D(p[0], p[1]),
+    lipschitz: 4,
+  },
+  {
+    name: 'gradientNoise3D',
+    dims: 3,
+    lo: -0.8661,
+    hi: 0.8661,
+    ref: (p) => noise.gradientNoise3D(p[0], p[1], p[2]),
+    lipschitz: 6,
+  },
 ];
 const noiseKernel = (n) => `#pragma glslify: ${n.name} = require('../shaders/noise/${n.name}.glsl')
 vec4 kernel(vec4 a, vec4 b, int index) { return vec4(${n.name}(a.${n.dims === 2 ? 'xy' : 'xyz'}), ${n.name}(b.${n.dims === 2 ? 'xy' : 'xyz'}), 0.0, 0.0); }`;
@@ -190,7 +231,9 @@ describe('value and gradient noise', () => {
         worstJump = Math.max(worstJump, Math.abs(out[4 * i] - out[4 * i + 1]) - n.lipschitz * step);
         worstRef = Math.max(worstRef, Math.abs(out[4 * i + 1] - n.ref(below[i])), Math.abs(out[4 * i] - n.ref(p)));
       });
-      lines.push(`${n.name}: worst jump beyond the slope ${sci(worstJump)}, worst |gpu - float64| at the edges ${sci(worstRef)}`);
+      lines.push(
+        `${n.name}: worst jump beyond the slope ${sci(worstJump)}, worst |gpu - float64| at the edges ${sci(worstRef)}`,
+      );
       expect(worstJump, n.name).toBeLessThan(2e-5);
       expect(worstRef, n.name).toBeLessThan(2e-5);
     }
@@ -204,7 +247,10 @@ describe('fbm', () => {
     const rows = Array.from({ length: 20000 }, (_, i) => {
       const scale = [1, 1e3, 1e5][i % 3];
       // p, octaves 0..16 (0 gives 0), lacunarity 1.5..3, gain 0.2..0.9 in the second input.
-      return [[0, 0, 0].map(() => f32((random() * 2 - 1) * scale)), [Math.floor(random() * 17), 1.5 + 1.5 * random(), 0.2 + 0.7 * random(), 0]];
+      return [
+        [0, 0, 0].map(() => f32((random() * 2 - 1) * scale)),
+        [Math.floor(random() * 17), 1.5 + 1.5 * random(), 0.2 + 0.7 * random(), 0],
+      ];
     });
     const out = await runChecked(page, {
       glsl: `#pragma glslify: gradientNoise2D = require('../shaders/noise/gradientNoise2D.glsl')
@@ -235,7 +281,9 @@ vec4 kernel(vec4 a, vec4 b, int index) {
       lo3 = Math.min(lo3, v3);
       hi3 = Math.max(hi3, v3);
     });
-    console.log(`fbm: fbm2D in [${lo2.toFixed(4)}, ${hi2.toFixed(4)}], fbm3D in [${lo3.toFixed(4)}, ${hi3.toFixed(4)}]`);
+    console.log(
+      `fbm: fbm2D in [${lo2.toFixed(4)}, ${hi2.toFixed(4)}], fbm3D in [${lo3.toFixed(4)}, ${hi3.toFixed(4)}]`,
+    );
     expect(Math.max(-lo2, hi2)).toBeLessThanOrEqual(0.7072);
     expect(Math.max(-lo3, hi3)).toBeLessThanOrEqual(0.8661);
   });

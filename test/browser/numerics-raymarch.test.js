@@ -1,11 +1,11 @@
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { launchBrowser } from '../helpers/capture.js';
+import { launchBrowser } from '../../src/testing/capture.js';
 import { mulberry32 } from '../helpers/random.js';
 import { allFinite, f32, pack, runChecked, sci, unitVector } from '../helpers/numerics.js';
 
 // The sphere tracer (shaders/raymarch/raymarch.glsl and calcNormal.glsl, used as they are,
 // configured through their documented defines) far from the origin, on tiny and huge shapes
-// and on grazing rays (issue #5), against float64 analytic intersections.
+// and on grazing rays (test/NUMERICS.md), against float64 analytic intersections.
 
 let browser;
 let page;
@@ -117,11 +117,17 @@ function raysAt(random, c, count) {
   });
 }
 
-const reference = (c, rd) => (c.shape === 'box' ? box64(c.ro, rd, c.centre, c.size) : sphere64(c.ro, rd, c.centre, c.size[0]));
+const reference = (c, rd) =>
+  c.shape === 'box' ? box64(c.ro, rd, c.centre, c.size) : sphere64(c.ro, rd, c.centre, c.size[0]);
 const angleDeg = (a, b) => (Math.acos(Math.min(1, Math.abs(dot(normalize(a), b)))) * 180) / Math.PI;
 
 // Relative hit epsilon 2e-5: a hit within 2e-5 t / cos(incidence) of the surface.
-const FAR_DEFINES = { RAYMARCH_MAX_STEPS: 256, RAYMARCH_MAX_DIST: '1e7', RAYMARCH_RELATIVE_EPSILON: 1, RAYMARCH_HIT_EPSILON: '2e-5' };
+const FAR_DEFINES = {
+  RAYMARCH_MAX_STEPS: 256,
+  RAYMARCH_MAX_DIST: '1e7',
+  RAYMARCH_RELATIVE_EPSILON: 1,
+  RAYMARCH_HIT_EPSILON: '2e-5',
+};
 const RAYS = 1000;
 
 /**
@@ -150,7 +156,15 @@ async function marchFar(configs, seed) {
       if (!ref.hit && ref.miss !== undefined && ref.miss < 1e-3 * c.L) continue; // within the cone
       if (!ref.hit && c.shape === 'box') {
         // Near-miss boxes: skip rays the bounding test says pass close (cheap proxy: hit of a 0.1% larger box).
-        if (box64(c.ro, rd, c.centre, c.size.map((s) => s * 1.001)).hit) continue;
+        if (
+          box64(
+            c.ro,
+            rd,
+            c.centre,
+            c.size.map((s) => s * 1.001),
+          ).hit
+        )
+          continue;
       }
       judged++;
       if (ref.hit) {
@@ -163,13 +177,15 @@ async function marchFar(configs, seed) {
   });
 }
 
-const describeConfig = (r) => `${r.shape} L=${r.L} |ro|=${r.originDistance}${r.relative ? ' (camera-relative)' : ''}: ${(r.share * 100).toFixed(1)}% right, worst t ${sci(r.worst)}, ${(r.stalled * 100).toFixed(1)}% out of steps`;
+const describeConfig = (r) =>
+  `${r.shape} L=${r.L} |ro|=${r.originDistance}${r.relative ? ' (camera-relative)' : ''}: ${(r.share * 100).toFixed(1)}% right, worst t ${sci(r.worst)}, ${(r.stalled * 100).toFixed(1)}% out of steps`;
 
 describe('far from the origin', () => {
   it('shapes at 1e2 to 1e6 from a camera at the origin: hit t within 1e-4 of float64 (relative epsilon)', async () => {
     const random = mulberry32(1300);
     const configs = [];
-    for (const shape of ['sphere', 'box']) for (const L of [1e2, 1e3, 1e4, 1e5, 1e6]) configs.push(config(random, shape, 0.5, L));
+    for (const shape of ['sphere', 'box'])
+      for (const L of [1e2, 1e3, 1e4, 1e5, 1e6]) configs.push(config(random, shape, 0.5, L));
     const results = await marchFar(configs, 1301);
     console.log(`far, camera at the origin: ${results.map(describeConfig).join('; ')}`);
     for (const r of results) {
@@ -184,7 +200,8 @@ describe('far from the origin', () => {
     const configs = [];
     for (const relative of [false, true]) {
       for (const shape of ['sphere', 'box']) {
-        for (const originDistance of [1e3, 1e4, 1e5]) for (const L of [10, 1e2, 1e3]) configs.push(config(random, shape, originDistance, L, relative));
+        for (const originDistance of [1e3, 1e4, 1e5])
+          for (const L of [10, 1e2, 1e3]) configs.push(config(random, shape, originDistance, L, relative));
       }
     }
     const results = await marchFar(configs, 1311);
@@ -244,7 +261,9 @@ describe('normals far from the origin', () => {
     const configs = [config(random, 'sphere', 0.5, 1.33e4), config(random, 'box', 0.5, 1.15e4)];
     const scaled = await normals(configs, '5e-4 * t', 1321);
     const fixed = await normals(configs, '0.001', 1321);
-    console.log(`normals at t ~ 1e4: h = 5e-4 t: sphere ${scaled[0].toFixed(3)} deg, box ${scaled[1].toFixed(3)} deg; h = 0.001: sphere ${fixed[0].toFixed(1)} deg, box ${fixed[1].toFixed(1)} deg`);
+    console.log(
+      `normals at t ~ 1e4: h = 5e-4 t: sphere ${scaled[0].toFixed(3)} deg, box ${scaled[1].toFixed(3)} deg; h = 0.001: sphere ${fixed[0].toFixed(1)} deg, box ${fixed[1].toFixed(1)} deg`,
+    );
     expect(Math.max(...scaled)).toBeLessThan(1);
     // The documented failure: the fixed epsilon is at the float32 spacing of |p| (ulp(1e4) =
     // 0.001). (An axis-aligned box escapes it: along a face only one coordinate matters.)
@@ -257,7 +276,9 @@ describe('normals far from the origin', () => {
     const relative = world.map((c) => ({ ...c, relative: true }));
     const w = await normals(world, '5e-4 * t', 1331);
     const r = await normals(relative, '5e-4 * t', 1331);
-    console.log(`normals, |ro| = 1e4, t ~ 7: world sphere ${w[0].toFixed(2)} deg, box ${w[1].toFixed(2)} deg; camera-relative sphere ${r[0].toFixed(4)} deg, box ${r[1].toFixed(4)} deg`);
+    console.log(
+      `normals, |ro| = 1e4, t ~ 7: world sphere ${w[0].toFixed(2)} deg, box ${w[1].toFixed(2)} deg; camera-relative sphere ${r[0].toFixed(4)} deg, box ${r[1].toFixed(4)} deg`,
+    );
     expect(Math.max(...r)).toBeLessThan(1);
     expect(w[0]).toBeGreaterThan(1);
   });
@@ -273,7 +294,12 @@ function cameraKernel(c, pass) {
   const fovDeg = c.fovDeg;
   const pixelAngle = (2 * Math.tan(((Math.max(fovDeg, 0.001) * Math.PI) / 180) * 0.5)) / SIZE;
   return {
-    defines: { RAYMARCH_MAX_STEPS: 256, RAYMARCH_MAX_DIST: '1e6', RAYMARCH_RELATIVE_EPSILON: 1, RAYMARCH_HIT_EPSILON: (pixelAngle * 0.5).toExponential(3) },
+    defines: {
+      RAYMARCH_MAX_STEPS: 256,
+      RAYMARCH_MAX_DIST: '1e6',
+      RAYMARCH_RELATIVE_EPSILON: 1,
+      RAYMARCH_HIT_EPSILON: (pixelAngle * 0.5).toExponential(3),
+    },
     glsl: `
 #pragma glslify: sdSphere = require('../shaders/sdf/sdSphere.glsl')
 #pragma glslify: lookAt = require('../shaders/raymarch/lookAt.glsl')
@@ -285,9 +311,13 @@ vec4 kernel(vec4 a, vec4 b, int index) {
   vec2 fragCoord = vec2(index % ${SIZE}, index / ${SIZE}) + 0.5;
   vec3 eye = ${vec3(c.eye)};
   vec3 rd = cameraRay(lookAt(eye, ${vec3(c.centre)}, 0.0), fragCoord, vec2(${SIZE}.0), ${lit(fovDeg)});
-  ${pass === 0 ? 'return vec4(rd, 0.0);' : `vec4 hit = raymarch(eye, rd);
+  ${
+    pass === 0
+      ? 'return vec4(rd, 0.0);'
+      : `vec4 hit = raymarch(eye, rd);
   vec3 n = calcNormal(eye + rd * hit.x, ${lit(pixelAngle)} * hit.x);
-  return vec4(hit.x, hit.z, length(n), dot(n, normalize(eye + rd * hit.x - ${vec3(c.centre)})));`}
+  return vec4(hit.x, hit.z, length(n), dot(n, normalize(eye + rd * hit.x - ${vec3(c.centre)})));`
+  }
 }`,
   };
 }
@@ -333,7 +363,9 @@ describe('tiny and huge shapes', () => {
           if (ref.miss > 2 * Number(cameraKernel(c, 1).defines.RAYMARCH_HIT_EPSILON) * along) falseHits++;
         }
       }
-      lines.push(`${c.name}: ${found} of ${covered} covered pixels found, ${falseHits} false hits, ${stalls} out of steps, worst normal ${worstNormal.toFixed(2)} deg`);
+      lines.push(
+        `${c.name}: ${found} of ${covered} covered pixels found, ${falseHits} false hits, ${stalls} out of steps, worst normal ${worstNormal.toFixed(2)} deg`,
+      );
       Object.assign(c, { covered, found, falseHits });
     }
     console.log(`tiny and huge: ${lines.join('; ')}`);
@@ -366,8 +398,20 @@ vec4 kernel(vec4 a, vec4 b, int index) { return raymarch(a.xyz, b.xyz); }`,
 
   // Over-relaxed marchers must not pass through where plain sphere tracing does not.
   const RELAXED = {
-    'fixed omega 1.6, relative 1e-4, 256 steps': { RAYMARCH_RELATIVE_EPSILON: 1, RAYMARCH_HIT_EPSILON: '1e-4', RAYMARCH_MAX_STEPS: 256, RAYMARCH_OMEGA: '1.6' },
-    'automatic omega (at most 1.9), slope-refined hit, relative 1e-4, 256 steps': { RAYMARCH_RELATIVE_EPSILON: 1, RAYMARCH_HIT_EPSILON: '1e-4', RAYMARCH_MAX_STEPS: 256, RAYMARCH_OMEGA: '1.9', RAYMARCH_AUTO_OMEGA: 1, RAYMARCH_HIT_SECANT: 1 },
+    'fixed omega 1.6, relative 1e-4, 256 steps': {
+      RAYMARCH_RELATIVE_EPSILON: 1,
+      RAYMARCH_HIT_EPSILON: '1e-4',
+      RAYMARCH_MAX_STEPS: 256,
+      RAYMARCH_OMEGA: '1.6',
+    },
+    'automatic omega (at most 1.9), slope-refined hit, relative 1e-4, 256 steps': {
+      RAYMARCH_RELATIVE_EPSILON: 1,
+      RAYMARCH_HIT_EPSILON: '1e-4',
+      RAYMARCH_MAX_STEPS: 256,
+      RAYMARCH_OMEGA: '1.9',
+      RAYMARCH_AUTO_OMEGA: 1,
+      RAYMARCH_HIT_SECANT: 1,
+    },
   };
 
   it('sphere: rays within 1e-6 rad of tangent never pass through, relaxed or not; the share out of steps stays under 1%', async () => {
@@ -381,7 +425,12 @@ vec4 kernel(vec4 a, vec4 b, int index) { return raymarch(a.xyz, b.xyz); }`,
       const eye = u.map((v) => f32(v * D));
       // A unit vector perpendicular to u, and the tangent direction turned by delta.
       let w = unitVector(random);
-      w = normalize(sub(w, u.map((x) => x * dot(w, u))));
+      w = normalize(
+        sub(
+          w,
+          u.map((x) => x * dot(w, u)),
+        ),
+      );
       const delta = (random() * 2 - 1) * 1e-6;
       const angle = Math.asin(1 / D) + delta;
       const rd = normalize(u.map((x, k) => -x * Math.cos(angle) + w[k] * Math.sin(angle))).map(f32);
@@ -390,7 +439,11 @@ vec4 kernel(vec4 a, vec4 b, int index) { return raymarch(a.xyz, b.xyz); }`,
     }
     const lines = [];
     for (const [name, defines] of Object.entries({ ...SETTINGS, ...RELAXED })) {
-      const out = await runChecked(page, { ...grazeKernel('sdSphere(p, 1.0)', defines), count: rows.length, inputs: [pack(rows), pack(dirs)] });
+      const out = await runChecked(page, {
+        ...grazeKernel('sdSphere(p, 1.0)', defines),
+        count: rows.length,
+        inputs: [pack(rows), pack(dirs)],
+      });
       let stalled = 0;
       let passed = 0;
       let hits = 0;
@@ -400,9 +453,16 @@ vec4 kernel(vec4 a, vec4 b, int index) { return raymarch(a.xyz, b.xyz); }`,
         if (status === -1) stalled++;
         if (status === 1) hits++;
         // Passing through: a ray that enters the sphere reported as a miss, or a hit past its far side.
-        if (ref.hit && (status === 0 || (status === 1 && t > ref.t + 2 * Math.sqrt(Math.max(0, 1 - (1 - Math.abs(ref.miss)) ** 2)) + 1e-3))) passed++;
+        if (
+          ref.hit &&
+          (status === 0 ||
+            (status === 1 && t > ref.t + 2 * Math.sqrt(Math.max(0, 1 - (1 - Math.abs(ref.miss)) ** 2)) + 1e-3))
+        )
+          passed++;
       });
-      lines.push(`${name}: ${((stalled / rows.length) * 100).toFixed(2)}% out of steps, ${passed} passed through, ${hits} hits`);
+      lines.push(
+        `${name}: ${((stalled / rows.length) * 100).toFixed(2)}% out of steps, ${passed} passed through, ${hits} hits`,
+      );
       expect(passed, name).toBe(0);
       expect(stalled / rows.length, name).toBeLessThan(0.01);
     }
@@ -422,7 +482,11 @@ vec4 kernel(vec4 a, vec4 b, int index) { return raymarch(a.xyz, b.xyz); }`,
         dirs.push([Math.cos(az) * Math.cos(delta), Math.sin(delta), Math.sin(az) * Math.cos(delta)].map(f32));
       }
       for (const [name, defines] of Object.entries(SETTINGS)) {
-        const out = await runChecked(page, { ...grazeKernel('sdPlane(p, vec3(0.0, 1.0, 0.0), 0.0)', defines), count: rows.length, inputs: [pack(rows), pack(dirs)] });
+        const out = await runChecked(page, {
+          ...grazeKernel('sdPlane(p, vec3(0.0, 1.0, 0.0), 0.0)', defines),
+          count: rows.length,
+          inputs: [pack(rows), pack(dirs)],
+        });
         let stalled = 0;
         let hits = 0;
         rows.forEach((_, i) => {
@@ -430,7 +494,9 @@ vec4 kernel(vec4 a, vec4 b, int index) { return raymarch(a.xyz, b.xyz); }`,
           if (out[4 * i + 2] === 1) hits++;
         });
         const steps = defines.RAYMARCH_MAX_STEPS ?? 128;
-        lines.push(`height ${height}, ${name}: ${((stalled / rows.length) * 100).toFixed(1)}% out of steps, ${hits} hits`);
+        lines.push(
+          `height ${height}, ${name}: ${((stalled / rows.length) * 100).toFixed(1)}% out of steps, ${hits} hits`,
+        );
         // The true crossing is at 1e6 / 2 or farther, beyond MAX_DIST = 100: never a hit.
         expect(hits, `${name} at height ${height}`).toBe(0);
         // Each step moves about the height: MAX_DIST / height steps reach MAX_DIST.
@@ -484,7 +550,9 @@ vec4 kernel(vec4 a, vec4 b, int index) { return raymarch(a.xyz, b.xyz); }`,
   it('on planar faces the slope-refined hit lands within 1e-5 relative of float64 where t + d errs by more than 1e-4 (relative epsilon 1e-3)', async () => {
     const plain = await march({});
     const refined = await march({ RAYMARCH_HIT_SECANT: 1 });
-    console.log(`hit on box faces, relative epsilon 1e-3: t + d worst ${sci(plain.worst)}; slope-refined worst ${sci(refined.worst)}`);
+    console.log(
+      `hit on box faces, relative epsilon 1e-3: t + d worst ${sci(plain.worst)}; slope-refined worst ${sci(refined.worst)}`,
+    );
     expect(plain.misses + refined.misses).toBe(0);
     expect(plain.worst).toBeGreaterThan(1e-4);
     expect(refined.worst).toBeLessThan(1e-5);
@@ -494,7 +562,9 @@ vec4 kernel(vec4 a, vec4 b, int index) { return raymarch(a.xyz, b.xyz); }`,
     const plain = await march({});
     const fixed = await march({ RAYMARCH_OMEGA: '1.4' });
     const auto = await march({ RAYMARCH_OMEGA: '1.9', RAYMARCH_AUTO_OMEGA: 1 });
-    console.log(`box faces, mean steps: plain ${plain.meanSteps.toFixed(2)}, omega 1.4 ${fixed.meanSteps.toFixed(2)}, automatic ${auto.meanSteps.toFixed(2)}`);
+    console.log(
+      `box faces, mean steps: plain ${plain.meanSteps.toFixed(2)}, omega 1.4 ${fixed.meanSteps.toFixed(2)}, automatic ${auto.meanSteps.toFixed(2)}`,
+    );
     expect(fixed.misses).toBe(0);
     expect(auto.misses).toBe(0);
     expect(auto.meanSteps).toBeLessThan(plain.meanSteps);
@@ -536,14 +606,25 @@ vec4 kernel(vec4 a, vec4 b, int index) { return raymarch(a.xyz, b.xyz); }`;
     const azimuth = random() * 2 * Math.PI;
     const elevation = (random() * 2 - 1) * 0.35; // within 20 degrees of the plates' plane
     const distance = 2.5 + 3 * random();
-    const eye = [Math.cos(azimuth) * Math.cos(elevation) * distance, 0.3 + Math.sin(elevation) * distance, Math.sin(azimuth) * Math.cos(elevation) * distance].map(f32);
+    const eye = [
+      Math.cos(azimuth) * Math.cos(elevation) * distance,
+      0.3 + Math.sin(elevation) * distance,
+      Math.sin(azimuth) * Math.cos(elevation) * distance,
+    ].map(f32);
     const target = [(random() * 2 - 1) * 0.7, 0.6 * random(), (random() * 2 - 1) * 0.7];
     const rd = normalize(sub(target, eye)).map(f32);
-    const hits = PLATES.map((pl) => box64(eye, rd, pl.c, pl.h)).filter((h) => h.hit && h.t > 0).sort((x, y) => x.t - y.t);
+    const hits = PLATES.map((pl) => box64(eye, rd, pl.c, pl.h))
+      .filter((h) => h.hit && h.t > 0)
+      .sort((x, y) => x.t - y.t);
     const ref = hits[0] ?? { hit: false };
     if (ref.hit && ref.cos < 0.1) continue;
     const near = PLATES.some((pl) => {
-      const grown = box64(eye, rd, pl.c, pl.h.map((h) => h + 2e-3));
+      const grown = box64(
+        eye,
+        rd,
+        pl.c,
+        pl.h.map((h) => h + 2e-3),
+      );
       const exact = box64(eye, rd, pl.c, pl.h);
       return grown.hit && grown.t > 0 && (!exact.hit || exact.t - grown.t > 0.05) && (!ref.hit || grown.t < ref.t);
     });
@@ -583,7 +664,9 @@ vec4 kernel(vec4 a, vec4 b, int index) { return raymarch(a.xyz, b.xyz); }`;
     const runnerUp = await march({ RAYMARCH_OMEGA: '1.9', RAYMARCH_AUTO_OMEGA: 1, RAYMARCH_RUNNER_UP: 1 });
     const fixedRunnerUp = await march({ RAYMARCH_OMEGA: '1.6', RAYMARCH_RUNNER_UP: 1 });
     const all = [plain, fixed, auto, wide, runnerUp, fixedRunnerUp];
-    console.log(`thin plates, ${refs.length} rays (${plain.hits} hits); plain, omega 1.6, automatic (at most 1.9), automatic at most 4, automatic with the runner-up, 1.6 with the runner-up: wrong ${all.map((r) => r.wrong).join(', ')}; out of steps ${all.map((r) => r.stalled).join(', ')}; mean steps ${all.map((r) => r.meanSteps.toFixed(2)).join(', ')}`);
+    console.log(
+      `thin plates, ${refs.length} rays (${plain.hits} hits); plain, omega 1.6, automatic (at most 1.9), automatic at most 4, automatic with the runner-up, 1.6 with the runner-up: wrong ${all.map((r) => r.wrong).join(', ')}; out of steps ${all.map((r) => r.stalled).join(', ')}; mean steps ${all.map((r) => r.meanSteps.toFixed(2)).join(', ')}`,
+    );
     expect(plain.hits).toBeGreaterThan(2000);
     expect(refs.length - plain.hits).toBeGreaterThan(500);
     expect(all.map((r) => r.wrong)).toEqual([0, 0, 0, 0, 0, 0]);
@@ -607,7 +690,12 @@ float sceneSDF(vec3 p) {
 #pragma glslify: raymarch = require('../shaders/raymarch/raymarch.glsl', map = sceneSDF)
 vec4 kernel(vec4 a, vec4 b, int index) { return raymarch(a.xyz, b.xyz); }`;
   const march = async (glsl, defines) => {
-    const out = await runChecked(page, { glsl, defines: { RAYMARCH_HIT_EPSILON: '1e-3', ...defines }, count: 1, inputs: [pack([[0, 0, 0]]), pack([[1, 0, 0]])] });
+    const out = await runChecked(page, {
+      glsl,
+      defines: { RAYMARCH_HIT_EPSILON: '1e-3', ...defines },
+      count: 1,
+      inputs: [pack([[0, 0, 0]]), pack([[1, 0, 0]])],
+    });
     return { t: out[0], steps: out[1], status: out[2] };
   };
 
@@ -619,7 +707,9 @@ vec4 kernel(vec4 a, vec4 b, int index) { return raymarch(a.xyz, b.xyz); }`;
     const glsl = along([0, 5, 10, 11, 12.9, 14.5], [5, 5, 1, 1, -0.9, 0.7]);
     const plain = await march(glsl, {});
     const auto = await march(glsl, { RAYMARCH_OMEGA: '1.9', RAYMARCH_AUTO_OMEGA: 1 });
-    console.log(`slab: plain ${plain.status} at ${plain.t} (${plain.steps} steps), automatic omega ${auto.status} at ${auto.t} (${auto.steps} steps)`);
+    console.log(
+      `slab: plain ${plain.status} at ${plain.t} (${plain.steps} steps), automatic omega ${auto.status} at ${auto.t} (${auto.steps} steps)`,
+    );
     expect(plain.status).toBe(1);
     expect(Math.abs(plain.t - 12)).toBeLessThan(2e-3);
     expect(auto.status).toBe(1);
@@ -635,7 +725,9 @@ vec4 kernel(vec4 a, vec4 b, int index) { return raymarch(a.xyz, b.xyz); }`;
     for (const omega of ['1.6', '1.9', '1.95']) {
       const fixed = await march(glsl, { RAYMARCH_OMEGA: omega });
       const auto = await march(glsl, { RAYMARCH_OMEGA: omega, RAYMARCH_AUTO_OMEGA: 1 });
-      console.log(`head-on wall, omega ${omega}: fixed ${fixed.status} at ${fixed.t} in ${fixed.steps} steps; automatic ${auto.status} at ${auto.t} in ${auto.steps}`);
+      console.log(
+        `head-on wall, omega ${omega}: fixed ${fixed.status} at ${fixed.t} in ${fixed.steps} steps; automatic ${auto.status} at ${auto.t} in ${auto.steps}`,
+      );
       for (const r of [fixed, auto]) {
         expect(r.status).toBe(1);
         expect(Math.abs(r.t - 1)).toBeLessThan(2e-3);
@@ -651,7 +743,9 @@ vec4 kernel(vec4 a, vec4 b, int index) { return raymarch(a.xyz, b.xyz); }`;
     const glsl = along([0, 1, 1.6], [1, 0.0005, 0.5987]);
     const plain = await march(glsl, {});
     const fixed = await march(glsl, { RAYMARCH_OMEGA: '1.6' });
-    console.log(`near miss within the epsilon: plain ${plain.status} at ${plain.t}, omega 1.6 ${fixed.status} at ${fixed.t} (${fixed.steps} steps)`);
+    console.log(
+      `near miss within the epsilon: plain ${plain.status} at ${plain.t}, omega 1.6 ${fixed.status} at ${fixed.t} (${fixed.steps} steps)`,
+    );
     expect(plain.status).toBe(1);
     expect(fixed.status).toBe(1);
     expect(Math.abs(fixed.t - 1.0005)).toBeLessThan(1e-5);
@@ -665,7 +759,12 @@ describe('over-relaxation with a runner-up', () => {
   // slope sized fails. With the runner-up (the second-smallest distance) the relaxed step
   // stops where the next shape could close the gap. Against float64: the wall at 20 (no
   // passing shape comes nearer than h).
-  const PASSED = [[3, 0.6], [7, 0.9], [11, 0.5], [15, 0.8]];
+  const PASSED = [
+    [3, 0.6],
+    [7, 0.9],
+    [11, 0.5],
+    [15, 0.8],
+  ];
   const glsl = `
 const vec2 PASSED[${PASSED.length}] = vec2[${PASSED.length}](${PASSED.map(([c, h]) => `vec2(${lit(c)}, ${lit(h)})`).join(', ')});
 vec2 nearestTwo(vec3 p) {
@@ -682,7 +781,12 @@ float sceneSDF(vec3 p) { return nearestTwo(p).x; }
 #pragma glslify: raymarch = require('../shaders/raymarch/raymarch.glsl', map = sceneSDF, mapRunnerUp = nearestTwo)
 vec4 kernel(vec4 a, vec4 b, int index) { return raymarch(a.xyz, b.xyz); }`;
   const march = async (defines) => {
-    const out = await runChecked(page, { glsl, defines: { RAYMARCH_HIT_EPSILON: '1e-3', ...defines }, count: 1, inputs: [pack([[0, 0, 0]]), pack([[1, 0, 0]])] });
+    const out = await runChecked(page, {
+      glsl,
+      defines: { RAYMARCH_HIT_EPSILON: '1e-3', ...defines },
+      count: 1,
+      inputs: [pack([[0, 0, 0]]), pack([[1, 0, 0]])],
+    });
     return { t: out[0], steps: out[1], status: out[2] };
   };
 
@@ -696,20 +800,32 @@ vec4 kernel(vec4 a, vec4 b, int index) { return raymarch(a.xyz, b.xyz); }`;
     const runs = {
       'automatic, at most 1.9': await march({ RAYMARCH_OMEGA: '1.9', RAYMARCH_AUTO_OMEGA: 1 }),
       'automatic, at most 4': await march({ RAYMARCH_OMEGA: '4.0', RAYMARCH_AUTO_OMEGA: 1 }),
-      'automatic with the runner-up': await march({ RAYMARCH_OMEGA: '4.0', RAYMARCH_AUTO_OMEGA: 1, RAYMARCH_RUNNER_UP: 1 }),
+      'automatic with the runner-up': await march({
+        RAYMARCH_OMEGA: '4.0',
+        RAYMARCH_AUTO_OMEGA: 1,
+        RAYMARCH_RUNNER_UP: 1,
+      }),
       'fixed 1.6': await march({ RAYMARCH_OMEGA: '1.6' }),
       'fixed 1.6 with the runner-up': await march({ RAYMARCH_OMEGA: '1.6', RAYMARCH_RUNNER_UP: 1 }),
       'fixed 1.9': await march({ RAYMARCH_OMEGA: '1.9' }),
       'fixed 1.9 with the runner-up': await march({ RAYMARCH_OMEGA: '1.9', RAYMARCH_RUNNER_UP: 1 }),
     };
-    console.log(`passed shapes and a wall: plain ${plain.steps} steps; ${Object.entries(runs).map(([k, r]) => `${k}: ${r.status} at ${r.t} in ${r.steps}`).join('; ')}`);
+    console.log(
+      `passed shapes and a wall: plain ${plain.steps} steps; ${Object.entries(runs)
+        .map(([k, r]) => `${k}: ${r.status} at ${r.t} in ${r.steps}`)
+        .join('; ')}`,
+    );
     expect(plain.status).toBe(1);
     expect(Math.abs(plain.t - 20)).toBeLessThan(2e-3);
     for (const r of Object.values(runs)) {
       expect(r.status).toBe(1);
       expect(Math.abs(r.t - 20)).toBeLessThan(2e-3);
     }
-    for (const [withIt, without] of [['automatic with the runner-up', 'automatic, at most 4'], ['fixed 1.6 with the runner-up', 'fixed 1.6'], ['fixed 1.9 with the runner-up', 'fixed 1.9']]) {
+    for (const [withIt, without] of [
+      ['automatic with the runner-up', 'automatic, at most 4'],
+      ['fixed 1.6 with the runner-up', 'fixed 1.6'],
+      ['fixed 1.9 with the runner-up', 'fixed 1.9'],
+    ]) {
       expect(runs[withIt].steps, withIt).toBeLessThan(runs[without].steps);
       expect(runs[withIt].steps, withIt).toBeLessThan(plain.steps);
     }
@@ -729,18 +845,35 @@ vec2 sceneRunnerUp(vec3 p) { return vec2(sceneSDF(p), 1e10); }
 #pragma glslify: raymarch = require('../shaders/raymarch/raymarch.glsl', map = sceneSDF, mapRunnerUp = sceneRunnerUp)
 vec4 kernel(vec4 a, vec4 b, int index) { return raymarch(a.xyz, b.xyz); }`;
   const march = async (defines) => {
-    const out = await runChecked(page, { glsl, defines: { RAYMARCH_HIT_EPSILON: '1e-5', ...defines }, count: 1, inputs: [pack([[-0.36, 0, 0]]), pack([[1, 0, 0]])] });
+    const out = await runChecked(page, {
+      glsl,
+      defines: { RAYMARCH_HIT_EPSILON: '1e-5', ...defines },
+      count: 1,
+      inputs: [pack([[-0.36, 0, 0]]), pack([[1, 0, 0]])],
+    });
     return { t: out[0], steps: out[1], status: out[2] };
   };
 
   it('hits the far ring at x = 0.37, relaxed or not', async () => {
     const runs = {
       plain: await march({}),
-      'automatic, omega 1, runner-up': await march({ RAYMARCH_OMEGA: '1.0', RAYMARCH_AUTO_OMEGA: 1, RAYMARCH_RUNNER_UP: 1 }),
-      'automatic, omega 1.9, runner-up': await march({ RAYMARCH_OMEGA: '1.9', RAYMARCH_AUTO_OMEGA: 1, RAYMARCH_RUNNER_UP: 1 }),
+      'automatic, omega 1, runner-up': await march({
+        RAYMARCH_OMEGA: '1.0',
+        RAYMARCH_AUTO_OMEGA: 1,
+        RAYMARCH_RUNNER_UP: 1,
+      }),
+      'automatic, omega 1.9, runner-up': await march({
+        RAYMARCH_OMEGA: '1.9',
+        RAYMARCH_AUTO_OMEGA: 1,
+        RAYMARCH_RUNNER_UP: 1,
+      }),
       'fixed 1.6, runner-up': await march({ RAYMARCH_OMEGA: '1.6', RAYMARCH_RUNNER_UP: 1 }),
     };
-    console.log(`torus hole: ${Object.entries(runs).map(([k, r]) => `${k}: ${r.status} at x = ${(r.t - 0.36).toFixed(5)} in ${r.steps}`).join('; ')}`);
+    console.log(
+      `torus hole: ${Object.entries(runs)
+        .map(([k, r]) => `${k}: ${r.status} at x = ${(r.t - 0.36).toFixed(5)} in ${r.steps}`)
+        .join('; ')}`,
+    );
     for (const [k, r] of Object.entries(runs)) {
       expect(r.status, k).toBe(1);
       expect(Math.abs(r.t - 0.36 - 0.37), k).toBeLessThan(1e-4);
@@ -767,7 +900,14 @@ vec4 kernel(vec4 a, vec4 b, int index) { return raymarchOnFloor(a.xyz, b.xyz, 0.
 #pragma glslify: raymarch = require('../shaders/raymarch/raymarch.glsl', map = sceneSDF)
 vec4 kernel(vec4 a, vec4 b, int index) { return raymarch(a.xyz, b.xyz); }`;
   // As the balanced preset marches: relative epsilon, automatic omega, slope-refined hit.
-  const DEFINES = { RAYMARCH_MAX_STEPS: 256, RAYMARCH_RELATIVE_EPSILON: 1, RAYMARCH_HIT_EPSILON: '1e-4', RAYMARCH_OMEGA: '1.9', RAYMARCH_AUTO_OMEGA: 1, RAYMARCH_HIT_SECANT: 1 };
+  const DEFINES = {
+    RAYMARCH_MAX_STEPS: 256,
+    RAYMARCH_RELATIVE_EPSILON: 1,
+    RAYMARCH_HIT_EPSILON: '1e-4',
+    RAYMARCH_OMEGA: '1.9',
+    RAYMARCH_AUTO_OMEGA: 1,
+    RAYMARCH_HIT_SECANT: 1,
+  };
 
   const random = mulberry32(2024);
   const eyes = [];
@@ -775,29 +915,50 @@ vec4 kernel(vec4 a, vec4 b, int index) { return raymarch(a.xyz, b.xyz); }`;
   const refs = [];
   while (eyes.length < 6000) {
     const dir = unitVector(random);
-    const eye = [dir[0], Math.abs(dir[1]) * 0.8 + 0.1, dir[2]].map((v, k) => f32(CLIP.c[k] * (k === 1 ? 0 : 1) + v * (3 + 5 * random())));
+    const eye = [dir[0], Math.abs(dir[1]) * 0.8 + 0.1, dir[2]].map((v, k) =>
+      f32(CLIP.c[k] * (k === 1 ? 0 : 1) + v * (3 + 5 * random())),
+    );
     const kind = random();
     // At the shapes' volume, at their feet (just above the floor), or anywhere in front.
-    const target = kind < 0.5
-      ? CLIP.c.map((c, k) => c + (random() * 2 - 1) * CLIP.h[k])
-      : kind < 0.8
-        ? [CLIP.c[0] + (random() * 2 - 1) * 1.3 * CLIP.h[0], 0.05 * random(), CLIP.c[2] + (random() * 2 - 1) * 1.3 * CLIP.h[2]]
-        : CLIP.c.map((c, k) => c + (random() * 2 - 1) * 4);
+    const target =
+      kind < 0.5
+        ? CLIP.c.map((c, k) => c + (random() * 2 - 1) * CLIP.h[k])
+        : kind < 0.8
+          ? [
+              CLIP.c[0] + (random() * 2 - 1) * 1.3 * CLIP.h[0],
+              0.05 * random(),
+              CLIP.c[2] + (random() * 2 - 1) * 1.3 * CLIP.h[2],
+            ]
+          : CLIP.c.map((c, k) => c + (random() * 2 - 1) * 4);
     const rd = normalize(sub(target, eye)).map(f32);
     const s = sphere64(eye, rd, SPHERE.c, SPHERE.r);
     const b = box64(eye, rd, BOX.c, BOX.h);
     const floorT = rd[1] < 0 ? -eye[1] / rd[1] : Infinity;
-    const hits = [s.hit ? { what: 'sphere', t: s.t, cos: s.cos } : null, b.hit ? { what: 'box', t: b.t, cos: b.cos } : null, floorT < 100 ? { what: 'floor', t: floorT, cos: -rd[1] } : null].filter(Boolean);
+    const hits = [
+      s.hit ? { what: 'sphere', t: s.t, cos: s.cos } : null,
+      b.hit ? { what: 'box', t: b.t, cos: b.cos } : null,
+      floorT < 100 ? { what: 'floor', t: floorT, cos: -rd[1] } : null,
+    ].filter(Boolean);
     const ref = hits.sort((x, y) => x.t - y.t)[0] ?? { what: 'sky' };
     // Not judged: grazing hits, and rays that pass within the hit cone of a silhouette.
     if (ref.what !== 'sky' && ref.cos < 0.2) continue;
     if (ref.what !== 'sphere' && s.miss !== undefined && s.miss < 2e-3) continue;
-    if (ref.what !== 'box' && box64(eye, rd, BOX.c, BOX.h.map((h) => h + 2e-3)).hit) continue;
+    if (
+      ref.what !== 'box' &&
+      box64(
+        eye,
+        rd,
+        BOX.c,
+        BOX.h.map((h) => h + 2e-3),
+      ).hit
+    )
+      continue;
     eyes.push(eye);
     dirs.push(rd);
     refs.push(ref);
   }
-  const run = async (glsl) => runChecked(page, { glsl, defines: DEFINES, count: eyes.length, inputs: [pack(eyes), pack(dirs)] });
+  const run = async (glsl) =>
+    runChecked(page, { glsl, defines: DEFINES, count: eyes.length, inputs: [pack(eyes), pack(dirs)] });
 
   it('hits what float64 hits (floor within 1e-5 relative, shapes within the hit cone), misses the sky, in fewer steps than marching the floor from the eye', async () => {
     const [out, eyeOut] = [await run(clipped), await run(fromEye)];
@@ -831,7 +992,11 @@ vec4 kernel(vec4 a, vec4 b, int index) { return raymarch(a.xyz, b.xyz); }`;
     const mean = steps / refs.length;
     const eyeMean = eyeSteps / refs.length;
     console.log(
-      `raymarchOnFloor: ${refs.length} rays (${Object.entries(tally).map(([k, v]) => `${v} ${k}`).join(', ')}): ${wrong} wrong; worst t floor ${sci(worstFloor)}, shapes ${sci(worstShape)}; mean steps ${mean.toFixed(2)} against ${eyeMean.toFixed(2)} marching the floor from the eye (${eyeWrong} wrong there)`,
+      `raymarchOnFloor: ${refs.length} rays (${Object.entries(tally)
+        .map(([k, v]) => `${v} ${k}`)
+        .join(
+          ', ',
+        )}): ${wrong} wrong; worst t floor ${sci(worstFloor)}, shapes ${sci(worstShape)}; mean steps ${mean.toFixed(2)} against ${eyeMean.toFixed(2)} marching the floor from the eye (${eyeWrong} wrong there)`,
     );
     expect(allFinite(out)).toBe(true);
     expect(Math.min(...Object.values(tally))).toBeGreaterThan(300);

@@ -1,10 +1,10 @@
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { launchBrowser } from '../helpers/capture.js';
+import { launchBrowser } from '../../src/testing/capture.js';
 import { mulberry32 } from '../helpers/random.js';
 import { f32, pack, runChecked, sci } from '../helpers/numerics.js';
 import * as sdf from '../helpers/sdf64.js';
 
-// Distances (issue #5): every primitive in shaders/sdf/ on the GPU (SwiftShader, binary32)
+// Distances (test/NUMERICS.md): every primitive in shaders/sdf/ on the GPU (SwiftShader, binary32)
 // against the float64 geometry in test/helpers/sdf64.js. Exact primitives must match within
 // max(1e-5 |d|, 1e-6 S, 1e-7 |p|): S is the scale of the scene (1 for unit-sized shapes), and
 // 1e-7 |p| (under two float32 ulps of the input) is the floor no float32 formula can beat
@@ -61,7 +61,13 @@ const PRIMITIVES = [
     name: 'sdCapsule',
     call: 'sdCapsule(a.xyz, b.xyz, vec3(0.3, -0.6, 0.2) * SCALE, b.w)',
     params: (r) => [between(r, -1, 1), between(r, -1, 1), between(r, -1, 1), between(r, 0, 0.6)],
-    ref: (p, q, s) => sdf.sdCapsule(p, q.slice(0, 3), [0.3, -0.6, 0.2].map((v) => f32(v * s)), q[3]),
+    ref: (p, q, s) =>
+      sdf.sdCapsule(
+        p,
+        q.slice(0, 3),
+        [0.3, -0.6, 0.2].map((v) => f32(v * s)),
+        q[3],
+      ),
   },
   {
     name: 'sdTorus',
@@ -132,7 +138,8 @@ function cases(prim, seed, s, count) {
   const near = Math.round(count * 0.3);
   const far = Math.round(count * 0.15);
   const scaleParams = (q) => q.map((v, i) => f32(prim.lengths && !prim.lengths[i] ? v : v * s));
-  const point = () => [between(random, -2.5, 2.5), between(random, -2.5, 2.5), between(random, -2.5, 2.5)].map((v) => v * s);
+  const point = () =>
+    [between(random, -2.5, 2.5), between(random, -2.5, 2.5), between(random, -2.5, 2.5)].map((v) => v * s);
   while (out.length < count - near - far) out.push({ p: point().map(f32), q: scaleParams(prim.params(random)) });
   while (out.length < count - far) {
     const q = scaleParams(prim.params(random));
@@ -200,7 +207,9 @@ describe('exact primitives against float64 geometry', () => {
       const lines = [];
       for (const s of [1, 1e-3, 1e3]) {
         const m = await measure(prim, 100 + n, s, s === 1 ? POINTS : POINTS / 5);
-        lines.push(`S=${s}: worst ${m.worstRatio.toFixed(3)} of the tolerance, relative ${sci(m.worstRelative)} (|d| >= 0.1 S), absolute ${sci(m.worstNearZero)} S near zero, ${sci(m.worstPerMagnitude)} |p|`);
+        lines.push(
+          `S=${s}: worst ${m.worstRatio.toFixed(3)} of the tolerance, relative ${sci(m.worstRelative)} (|d| >= 0.1 S), absolute ${sci(m.worstNearZero)} S near zero, ${sci(m.worstPerMagnitude)} |p|`,
+        );
         expect(m.worstRatio, `${prim.name} at S = ${s}: ${JSON.stringify(m.worstCase)}`).toBeLessThanOrEqual(1);
       }
       console.log(`${prim.name}: ${lines.join('; ')}`);
@@ -218,7 +227,9 @@ function pairs(seed, { count = POINTS, point = null, maxLength = 2 } = {}) {
   const a = [];
   const b = [];
   for (let i = 0; i < count; i++) {
-    const p = (point ? point(random) : [between(random, -2.5, 2.5), between(random, -2.5, 2.5), between(random, -2.5, 2.5)]).map(f32);
+    const p = (
+      point ? point(random) : [between(random, -2.5, 2.5), between(random, -2.5, 2.5), between(random, -2.5, 2.5)]
+    ).map(f32);
     const l = 10 ** between(random, -2, Math.log10(maxLength));
     const u = unit(random);
     a.push(p);
@@ -273,7 +284,10 @@ describe('1-Lipschitz: |f(a) - f(b)| <= 1.0001 |a - b| over 10k random pairs', (
       const q = SHAPES[prim.name];
       const glsl = `#define SCALE 1.0
 #pragma glslify: ${prim.name} = require('../shaders/sdf/${prim.name}.glsl')
-const vec4 P = vec4(${[...q, 0, 0, 0].slice(0, 4).map((v) => v.toFixed(6)).join(', ')});
+const vec4 P = vec4(${[...q, 0, 0, 0]
+        .slice(0, 4)
+        .map((v) => v.toFixed(6))
+        .join(', ')});
 float f(vec3 x) { return ${prim.call.replace('a.xyz', 'x').replace(/\bb\./g, 'P.')}; }`;
       const { worst, finite } = await lipschitz(glsl, 300 + n);
       console.log(`${prim.name}: worst (|df| - 2e-6) / |a - b| = ${worst.toFixed(6)}`);
@@ -287,13 +301,25 @@ describe('sdEllipsoid (bound)', () => {
   it('is 1-Lipschitz inside; outside a prolate shape it is not (documented in its header)', async () => {
     const lines = [];
     const outside = {};
-    for (const [ratio, r] of [[2, [1.2, 0.6, 0.6]], [4, [1.2, 0.3, 0.3]], [8, [1.2, 0.15, 0.15]]]) {
+    for (const [ratio, r] of [
+      [2, [1.2, 0.6, 0.6]],
+      [4, [1.2, 0.3, 0.3]],
+      [8, [1.2, 0.15, 0.15]],
+    ]) {
       const glsl = `#pragma glslify: sdEllipsoid = require('../shaders/sdf/sdEllipsoid.glsl')
 float f(vec3 x) { return sdEllipsoid(x, vec3(${r.join(', ')})); }`;
       // Random pairs in the cube, then short pairs along the long (x) axis beyond its tip, where
       // the outside formula is steepest, then the cube shrunk to 0.25 for pairs inside.
-      const alongAxis = (random) => [between(random, 1, 2.5) * (random() < 0.5 ? -r[0] : r[0]), between(random, -1, 1) * r[1], between(random, -1, 1) * r[2]];
-      for (const [label, scale, options] of [['cube', 1, {}], ['axis', 1, { point: alongAxis, maxLength: 0.1 }], ['cube x0.25', 0.25, {}]]) {
+      const alongAxis = (random) => [
+        between(random, 1, 2.5) * (random() < 0.5 ? -r[0] : r[0]),
+        between(random, -1, 1) * r[1],
+        between(random, -1, 1) * r[2],
+      ];
+      for (const [label, scale, options] of [
+        ['cube', 1, {}],
+        ['axis', 1, { point: alongAxis, maxLength: 0.1 }],
+        ['cube x0.25', 0.25, {}],
+      ]) {
         const m = await lipschitz(glsl, 390 + ratio, scale, options);
         lines.push(`axis ratio ${ratio}, ${label}: inside ${m.inside.toFixed(4)}, outside ${m.outside.toFixed(3)}`);
         expect(m.finite).toBe(true);
@@ -346,7 +372,9 @@ vec4 kernel(vec4 a, vec4 b, int index) { return vec4(sdEllipsoid(a.xyz, b.xyz), 
       if (d < -0.01) overInside = Math.max(overInside, f / d);
       if (d > 0.1) under = Math.max(under, 1 - f / d);
     });
-    console.log(`sdEllipsoid: worst f - d outside ${sci(worstOutside)}, worst |f| - |d| inside ${sci(worstInside)} (beyond 1e-6 slack), worst |f| / |d| inside ${overInside.toFixed(3)}, ${signFlips} sign flips, underestimates by up to ${(under * 100).toFixed(1)}% at d > 0.1`);
+    console.log(
+      `sdEllipsoid: worst f - d outside ${sci(worstOutside)}, worst |f| - |d| inside ${sci(worstInside)} (beyond 1e-6 slack), worst |f| / |d| inside ${overInside.toFixed(3)}, ${signFlips} sign flips, underestimates by up to ${(under * 100).toFixed(1)}% at d > 0.1`,
+    );
     expect(signFlips).toBe(0);
     expect(worstOutside).toBeLessThanOrEqual(0);
     expect(worstInside).toBeLessThanOrEqual(0);

@@ -1,10 +1,10 @@
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { launchBrowser } from '../helpers/capture.js';
+import { launchBrowser } from '../../src/testing/capture.js';
 import { mulberry32 } from '../helpers/random.js';
 import { f32, pack, runChecked, sci, ulp32 } from '../helpers/numerics.js';
 import * as smin from '../helpers/smin64.js';
 
-// Smooth minimum (issue #5): the four variants in shaders/csg/ on the GPU against float64
+// Smooth minimum (test/NUMERICS.md): the four variants in shaders/csg/ on the GPU against float64
 // (test/helpers/smin64.js). k is the blend width: each variant stays within its documented
 // band below min(a, b) (quadratic k/4, cubic k/6, exponential k/8, circular 0.293 k), never
 // above it, equals it once |a - b| >= k (all but the exponential, which has no compact
@@ -74,7 +74,9 @@ describe('smooth minimum variants', () => {
         if (out[i][3] !== f) asymmetric++;
         worstBand = Math.max(worstBand, (m - f) / k);
       });
-      console.log(`${variant}: worst ${worstUlps.toFixed(2)} ulp of max(|a|, |b|, k) from float64; deepest ${worstBand.toFixed(5)} k below min (band ${band.toFixed(5)} k); ${above} above min; ${asymmetric} asymmetric`);
+      console.log(
+        `${variant}: worst ${worstUlps.toFixed(2)} ulp of max(|a|, |b|, k) from float64; deepest ${worstBand.toFixed(5)} k below min (band ${band.toFixed(5)} k); ${above} above min; ${asymmetric} asymmetric`,
+      );
       expect(worstUlps).toBeLessThanOrEqual(4);
       expect(above).toBe(0);
       expect(asymmetric).toBe(0);
@@ -145,7 +147,17 @@ describe('smooth minimum variants', () => {
 
   it('no NaN or Inf at k = 0, tiny or huge k, a = b, or huge a and b', async () => {
     const ks = [0, 1e-45, 1e-40, 1e-38, 1e-20, 1e-6, 1, 1e20, 3e38];
-    const pairsAB = [[0, 0], [1, 1], [-1, -1], [1, 1 + 1e-7], [1e30, 1e30], [-1e30, 1e30], [3e38, -3e38], [1, 2], [-5, 1e-30]];
+    const pairsAB = [
+      [0, 0],
+      [1, 1],
+      [-1, -1],
+      [1, 1 + 1e-7],
+      [1e30, 1e30],
+      [-1e30, 1e30],
+      [3e38, -3e38],
+      [1, 2],
+      [-5, 1e-30],
+    ];
     const rows = [];
     for (const k of ks) for (const [a, b] of pairsAB) rows.push([a, b, k, a].map(f32));
     for (const variant of VARIANTS) {
@@ -156,7 +168,9 @@ describe('smooth minimum variants', () => {
         expect(Number.isFinite(f), where).toBe(true);
         expect(f, where).toBeLessThanOrEqual(Math.min(a, b));
         // Within the band, allowing for float32 rounding of the operands.
-        expect(f, where).toBeGreaterThanOrEqual(Math.min(a, b) - smin.BAND[variant] * k * (1 + 1e-6) - ulp32(Math.max(Math.abs(a), Math.abs(b))));
+        expect(f, where).toBeGreaterThanOrEqual(
+          Math.min(a, b) - smin.BAND[variant] * k * (1 + 1e-6) - ulp32(Math.max(Math.abs(a), Math.abs(b))),
+        );
         for (const v of out[i]) expect(Number.isFinite(v), `${where} (nested)`).toBe(true);
       });
     }
@@ -174,7 +188,9 @@ describe('smooth minimum variants', () => {
         worstUlps = Math.max(worstUlps, gap / ulp32(Math.max(Math.abs(a), Math.abs(b), Math.abs(c), k)));
         worstK = Math.max(worstK, gap / k);
       });
-      lines.push(`${variant}: |smin(smin(a, b), c) - smin(a, smin(b, c))| up to ${worstUlps.toFixed(1)} ulp, ${sci(worstK)} k`);
+      lines.push(
+        `${variant}: |smin(smin(a, b), c) - smin(a, smin(b, c))| up to ${worstUlps.toFixed(1)} ulp, ${sci(worstK)} k`,
+      );
       if (variant === 'sminExponential') expect(worstUlps).toBeLessThanOrEqual(8);
       else expect(worstK, `${variant} is documented as not associative`).toBeGreaterThan(0.01);
     }

@@ -1,6 +1,6 @@
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { shaderTime, TIME_PERIOD } from '../../src/Clock.js';
-import { launchBrowser } from '../helpers/capture.js';
+import { shaderTime, TIME_PERIOD } from '../../src/runtime/Clock.js';
+import { launchBrowser } from '../../src/testing/capture.js';
 import { runKernel } from '../helpers/readback.js';
 
 // The Time property: the frame-to-frame step of sin(omega * time) at 60 Hz, computed on the

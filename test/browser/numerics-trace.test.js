@@ -1,9 +1,9 @@
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { launchBrowser } from '../helpers/capture.js';
+import { launchBrowser } from '../../src/testing/capture.js';
 import { mulberry32 } from '../helpers/random.js';
 import { f32, pack, runChecked, sci, unitVector } from '../helpers/numerics.js';
 
-// Ray-sphere (issue #5) and the other analytic intersections in shaders/trace/, on the GPU
+// Ray-sphere (test/NUMERICS.md) and the other analytic intersections in shaders/trace/, on the GPU
 // against float64. The robust sphere intersection must agree with float64 on hit or miss for
 // at least 99.9% of rays at r / |oc| down to 1e-4; the textbook b^2 - 4ac form is shown
 // failing on the same rays.
@@ -65,7 +65,12 @@ function sphereRays(seed, D, ratio, count) {
     const c = ro.map((v, k) => f32(v + u[k] * D));
     const r = f32(ratio * D);
     let w = unitVector(random);
-    w = normalize(sub(w, u.map((x) => x * dot(w, u))));
+    w = normalize(
+      sub(
+        w,
+        u.map((x) => x * dot(w, u)),
+      ),
+    );
     const rho = 2 * r * Math.sqrt(random());
     const target = c.map((v, k) => v + w[k] * rho);
     const rd = normalize(sub(target, ro)).map(f32);
@@ -81,7 +86,9 @@ const PER_CONFIG = 4000;
 describe('ray-sphere: the robust form against float64, the textbook form failing', () => {
   it('agrees on hit or miss for >= 99.9% of rays at r / |oc| down to 1e-4; the naive form does not', async () => {
     const configs = [];
-    for (const D of DISTANCES) for (const ratio of RATIOS) configs.push({ D, ratio, ...sphereRays(1100 + configs.length, D, ratio, PER_CONFIG) });
+    for (const D of DISTANCES)
+      for (const ratio of RATIOS)
+        configs.push({ D, ratio, ...sphereRays(1100 + configs.length, D, ratio, PER_CONFIG) });
     const rays = configs.flatMap((c) => c.rays);
     const out = await runChecked(page, {
       glsl: `
@@ -112,18 +119,22 @@ vec4 kernel(vec4 a, vec4 b, int index) {
         if (robust !== hit) robustWrong++;
         if (naive !== hit) naiveWrong++;
         // Entry distance, away from the silhouette (the chord is at least a tenth of the diameter).
-        if (hit && robust && ref[1] - ref[0] > 0.2 * ray.r) worstT = Math.max(worstT, Math.abs(out[4 * i] - ref[0]) / ref[0]);
+        if (hit && robust && ref[1] - ref[0] > 0.2 * ray.r)
+          worstT = Math.max(worstT, Math.abs(out[4 * i] - ref[0]) / ref[0]);
       });
       config.robust = 1 - robustWrong / PER_CONFIG;
       config.naive = 1 - naiveWrong / PER_CONFIG;
-      lines.push(`|oc| ${config.D}, r/|oc| ${config.ratio}: ${hits} hits; robust agrees ${(config.robust * 100).toFixed(2)}% (worst entry t ${sci(worstT)} relative), naive ${(config.naive * 100).toFixed(2)}%`);
+      lines.push(
+        `|oc| ${config.D}, r/|oc| ${config.ratio}: ${hits} hits; robust agrees ${(config.robust * 100).toFixed(2)}% (worst entry t ${sci(worstT)} relative), naive ${(config.naive * 100).toFixed(2)}%`,
+      );
       if (config.ratio < 1e-4) return;
       expect(config.robust, `robust at |oc| ${config.D}, r/|oc| ${config.ratio}`).toBeGreaterThanOrEqual(0.999);
       expect(worstT).toBeLessThan(1e-4);
     });
     console.log(`ray-sphere: ${lines.join('; ')}`);
     // The textbook form fails once the sphere is small against its distance.
-    for (const config of configs.filter((c) => c.ratio <= 1e-3 && c.ratio >= 1e-4)) expect(config.naive, `naive at r/|oc| ${config.ratio}`).toBeLessThan(0.99);
+    for (const config of configs.filter((c) => c.ratio <= 1e-3 && c.ratio >= 1e-4))
+      expect(config.naive, `naive at r/|oc| ${config.ratio}`).toBeLessThan(0.99);
   });
 });
 
@@ -195,7 +206,9 @@ vec4 kernel(vec4 a, vec4 b, int index) {
       const refFace = (ref.axis + 1) * ref.normal[ref.axis];
       if (face !== refFace) faces++;
     });
-    console.log(`intersectBox: ${wrong} of ${rows.length} disagree on hit or miss, ${faces} on the face, worst entry t ${sci(worstT)}`);
+    console.log(
+      `intersectBox: ${wrong} of ${rows.length} disagree on hit or miss, ${faces} on the face, worst entry t ${sci(worstT)}`,
+    );
     expect(wrong / rows.length).toBeLessThanOrEqual(0.001);
     expect(faces / rows.length).toBeLessThanOrEqual(0.001);
     expect(worstT).toBeLessThan(1e-5);
@@ -209,7 +222,13 @@ vec4 kernel(vec4 a, vec4 b, int index) {
     for (let i = 0; i < 10000; i++) {
       const ro = unitVector(random).map((v) => f32(v * 5));
       let rd = unitVector(random);
-      if (i % 50 === 0) rd = normalize(sub(rd, n.map((x) => x * dot(rd, n)))); // nearly parallel
+      if (i % 50 === 0)
+        rd = normalize(
+          sub(
+            rd,
+            n.map((x) => x * dot(rd, n)),
+          ),
+        ); // nearly parallel
       rows.push([ro, rd.map(f32)]);
     }
     const out = await runChecked(page, {
@@ -228,7 +247,7 @@ vec4 kernel(vec4 a, vec4 b, int index) { return vec4(intersectPlane(a.xyz, b.xyz
       expect(Number.isFinite(gpu)).toBe(true);
       // Within a hair of parallel the float32 denominator decides: skip those from the t check.
       if (Math.abs(denom) < 1e-5) return;
-      if ((gpu > 0) !== (ref > 0)) wrong++;
+      if (gpu > 0 !== ref > 0) wrong++;
       // t = -(dot(ro, n) + h) / dot(rd, n) is as good as its float32 numerator and denominator,
       // each a sum of products with rounding ~1e-7 of its terms: |dt| / t ~ 1e-7 (1 / |dot(rd, n)|
       // + (|ro| + |h|) / |dot(ro, n) + h|). The figure is |dt| / t over that sum.
@@ -237,7 +256,9 @@ vec4 kernel(vec4 a, vec4 b, int index) { return vec4(intersectPlane(a.xyz, b.xyz
         worst = Math.max(worst, Math.abs(gpu - ref) / ref / conditioning);
       }
     });
-    console.log(`intersectPlane: ${wrong} disagree on hit or miss, worst relative t error over its conditioning ${sci(worst)}`);
+    console.log(
+      `intersectPlane: ${wrong} disagree on hit or miss, worst relative t error over its conditioning ${sci(worst)}`,
+    );
     expect(wrong).toBe(0);
     expect(worst).toBeLessThan(3e-7);
   });
@@ -278,7 +299,9 @@ vec4 kernel(vec4 a, vec4 b, int index) { return vec4(fresnelSchlick(a.x, ${lit(f
       expect(out[4 * i + 1]).toBeCloseTo(1, 6);
       expect(out[4 * i + 2]).toBeCloseTo(f0, 6);
     });
-    console.log(`fresnelSchlick: worst absolute error against Fresnel ${worst.toFixed(4)} at ${worstAngle.toFixed(1)} deg, ${worstBelow75.toFixed(4)} at or below 75 deg; against the float64 formula ${sci(worstFormula)}`);
+    console.log(
+      `fresnelSchlick: worst absolute error against Fresnel ${worst.toFixed(4)} at ${worstAngle.toFixed(1)} deg, ${worstBelow75.toFixed(4)} at or below 75 deg; against the float64 formula ${sci(worstFormula)}`,
+    );
     expect(worstFormula).toBeLessThan(1e-6);
     expect(worst).toBeLessThanOrEqual(0.036);
     expect(worstBelow75).toBeLessThanOrEqual(0.02);

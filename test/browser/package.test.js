@@ -5,8 +5,8 @@ import { createRequire } from 'node:module';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { build, preview } from 'vite';
 import { elementBuild } from '../../vite.config.js';
-import { launchBrowser } from '../helpers/capture.js';
-import { ROOT } from '../helpers/site.js';
+import { launchBrowser } from '../../src/testing/capture.js';
+import { ROOT } from '../../src/testing/site.js';
 
 // raylab as a user of the package gets it: `npm pack` of the package (its `files` and
 // `exports`), unpacked into a fresh app's node_modules; then what the README promises:
@@ -21,16 +21,26 @@ let browser;
 beforeAll(async () => {
   fs.rmSync(tmp, { recursive: true, force: true });
   fs.mkdirSync(pkgDir, { recursive: true });
-  for (const entry of ['package.json', 'README.md', 'shaders']) fs.cpSync(path.join(ROOT, entry), path.join(pkgDir, entry), { recursive: true });
+  for (const entry of ['package.json', 'README.md', 'shaders'])
+    fs.cpSync(path.join(ROOT, entry), path.join(pkgDir, entry), { recursive: true });
   // What `npm run build` puts in dist/element/, built from the sources of this checkout.
   await build({ configFile: false, root: ROOT, logLevel: 'warn', ...elementBuild(path.join(pkgDir, 'dist/element')) });
-  const name = execFileSync('npm', ['pack', '--ignore-scripts', '--silent', '--pack-destination', tmp], { cwd: pkgDir, encoding: 'utf8' }).trim().split('\n').pop();
+  const name = execFileSync('npm', ['pack', '--ignore-scripts', '--silent', '--pack-destination', tmp], {
+    cwd: pkgDir,
+    encoding: 'utf8',
+  })
+    .trim()
+    .split('\n')
+    .pop();
   tarball = path.join(tmp, name);
   const installed = path.join(appDir, 'node_modules/raylab');
   // The app's own package.json: without one, Node would take this checkout's (a package
   // named raylab) as the scope and resolve 'raylab/...' to itself.
   fs.mkdirSync(appDir, { recursive: true });
-  fs.writeFileSync(path.join(appDir, 'package.json'), JSON.stringify({ name: 'raylab-user-app', private: true, type: 'module' }));
+  fs.writeFileSync(
+    path.join(appDir, 'package.json'),
+    JSON.stringify({ name: 'raylab-user-app', private: true, type: 'module' }),
+  );
   fs.mkdirSync(installed, { recursive: true });
   execFileSync('tar', ['-xzf', tarball, '-C', installed, '--strip-components=1']);
   browser = await launchBrowser();
@@ -56,18 +66,28 @@ describe('the package', () => {
   });
 
   it("resolves 'raylab/element' and 'raylab/shaders/…' through package.json exports", () => {
-    const script = "for (const s of ['raylab/element', 'raylab/shaders/sdf/sdBox.glsl']) console.log(import.meta.resolve(s))";
-    const resolved = execFileSync(process.execPath, ['--input-type=module', '-e', script], { cwd: appDir, encoding: 'utf8' }).trim().split('\n');
+    const script =
+      "for (const s of ['raylab/element', 'raylab/shaders/sdf/sdBox.glsl']) console.log(import.meta.resolve(s))";
+    const resolved = execFileSync(process.execPath, ['--input-type=module', '-e', script], {
+      cwd: appDir,
+      encoding: 'utf8',
+    })
+      .trim()
+      .split('\n');
     expect(resolved[0]).toMatch(/\/app\/node_modules\/raylab\/dist\/element\/raylab-element\.js$/);
     expect(resolved[1]).toMatch(/\/app\/node_modules\/raylab\/shaders\/sdf\/sdBox\.glsl$/);
   });
 
   it("lets any glslify user require('raylab/shaders/sdf/sdBox.glsl')", () => {
     const glslify = require('glslify');
-    const source = "#pragma glslify: box = require('raylab/shaders/sdf/sdBox.glsl')\nvoid main() { gl_FragColor = vec4(box(vec3(2.0), vec3(1.0))); }\n";
+    const source =
+      "#pragma glslify: box = require('raylab/shaders/sdf/sdBox.glsl')\nvoid main() { gl_FragColor = vec4(box(vec3(2.0), vec3(1.0))); }\n";
     const out = glslify.compile(source, { basedir: appDir });
     const chunk = fs.readFileSync(path.join(ROOT, 'shaders/sdf/sdBox.glsl'), 'utf8');
-    const body = chunk.split('\n').find((line) => /return /.test(line)).trim();
+    const body = chunk
+      .split('\n')
+      .find((line) => /return /.test(line))
+      .trim();
     // glslify names the function as the chunk exports it, wherever it is called.
     expect(out).toMatch(/float sdBox\(vec3 p, vec3 b\)/);
     expect(out).toContain(body);
@@ -86,7 +106,13 @@ describe('the package', () => {
     );
     const outDir = path.join(appDir, 'dist');
     await build({ configFile: false, root: appDir, logLevel: 'warn', build: { outDir, emptyOutDir: true } });
-    const server = await preview({ configFile: false, root: appDir, logLevel: 'warn', build: { outDir }, preview: { host: '127.0.0.1', port: 0 } });
+    const server = await preview({
+      configFile: false,
+      root: appDir,
+      logLevel: 'warn',
+      build: { outDir },
+      preview: { host: '127.0.0.1', port: 0 },
+    });
     try {
       const page = await browser.newPage();
       const problems = [];

@@ -1,5 +1,5 @@
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { launchBrowser } from '../helpers/capture.js';
+import { launchBrowser } from '../../src/testing/capture.js';
 import { runKernel } from '../helpers/readback.js';
 
 // The integrator chunk (shaders/path/pathTrace.glsl) on analytic scenes whose answer is
@@ -139,9 +139,15 @@ const mean = (values) => values.reduce((s, v) => s + v, 0) / values.length;
 describe('path tracing: the white furnace', () => {
   for (const nee of [1, 0]) {
     it(`a diffuse sphere of albedo 1 in a white environment is invisible (PATH_NEE ${nee})`, async () => {
-      const image = await render(FURNACE, { size: 32, samples: 256, defines: { ALBEDO: '1.0', ENV: '1.0', PATH_NEE: nee } });
+      const image = await render(FURNACE, {
+        size: 32,
+        samples: 256,
+        defines: { ALBEDO: '1.0', ENV: '1.0', PATH_NEE: nee },
+      });
       const m = mean(image);
-      console.log(`furnace (albedo 1, NEE ${nee}): mean ${m.toFixed(5)}, min ${Math.min(...image).toFixed(4)}, max ${Math.max(...image).toFixed(4)}`);
+      console.log(
+        `furnace (albedo 1, NEE ${nee}): mean ${m.toFixed(5)}, min ${Math.min(...image).toFixed(4)}, max ${Math.max(...image).toFixed(4)}`,
+      );
       expect(Math.abs(m - 1)).toBeLessThan(0.01);
       // With albedo 1 every path returns exactly the environment: no pixel strays either.
       expect(Math.max(...image.map((v) => Math.abs(v - 1)))).toBeLessThan(1e-4);
@@ -169,7 +175,9 @@ describe('path tracing: the white furnace', () => {
         defines: { ALBEDO: albedo.toFixed(3), EMISSION: emission.toFixed(3), PATH_MAX_BOUNCES: 96 },
       });
       const m = mean(image);
-      console.log(`closed sphere (a ${albedo}, Le ${emission}): mean ${m.toFixed(4)}, expected ${expected.toFixed(4)}, error ${(((m - expected) / expected) * 100).toFixed(2)}%`);
+      console.log(
+        `closed sphere (a ${albedo}, Le ${emission}): mean ${m.toFixed(4)}, expected ${expected.toFixed(4)}, error ${(((m - expected) / expected) * 100).toFixed(2)}%`,
+      );
       expect(Math.abs(m - expected) / expected).toBeLessThan(0.02);
     });
   }
@@ -197,7 +205,9 @@ describe('path tracing: convergence', () => {
     const mx = mean(xs);
     const my = mean(ys);
     const slope = xs.reduce((s, x, i) => s + (x - mx) * (ys[i] - my), 0) / xs.reduce((s, x) => s + (x - mx) ** 2, 0);
-    console.log(`convergence: RMSE ${errors.map((e) => e.toExponential(2)).join(', ')} at spp ${counts.join(', ')}; slope ${slope.toFixed(3)}`);
+    console.log(
+      `convergence: RMSE ${errors.map((e) => e.toExponential(2)).join(', ')} at spp ${counts.join(', ')}; slope ${slope.toFixed(3)}`,
+    );
     expect(slope).toBeGreaterThanOrEqual(-0.6);
     expect(slope).toBeLessThanOrEqual(-0.4);
   });

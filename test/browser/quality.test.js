@@ -1,6 +1,6 @@
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
 import { demoPath } from '../../demos/demos.js';
-import { capturePage, launchBrowser } from '../helpers/capture.js';
+import { capturePage, launchBrowser } from '../../src/testing/capture.js';
 
 const siteUrl = inject('siteUrl');
 let browser;
@@ -16,15 +16,24 @@ const csg = (query) => `${siteUrl}${demoPath('csg')}?t=1&size=160x90&mouse=0.6,0
 describe('quality presets, knobs and views', () => {
   it('?quality=NAME picks a preset; raw knobs override it; the defines say so', async () => {
     const shot = await capturePage(browser, csg('quality=draft&steps=20&omega=1.5'), { keepOpen: true });
-    const defines = await shot.page.evaluate(() => window.raylab.stage.defines);
+    const defines = await shot.page.evaluate(() => window.raylab.stage.pass.defines);
     await shot.page.close();
     expect(shot.problems).toEqual([]);
-    expect(defines).toMatchObject({ RAYMARCH_STEPS: '20', RAYMARCH_MAX_STEPS: '20', RAYMARCH_OMEGA: '1.5', RAYMARCH_SHADOW_STEPS: '16', RAYMARCH_VIEW: '0' });
+    expect(defines).toMatchObject({
+      RAYMARCH_STEPS: '20',
+      RAYMARCH_MAX_STEPS: '20',
+      RAYMARCH_OMEGA: '1.5',
+      RAYMARCH_SHADOW_STEPS: '16',
+      RAYMARCH_VIEW: '0',
+    });
   });
 
   it('warns about an unknown preset or a malformed knob and keeps the defaults', async () => {
     const shot = await capturePage(browser, csg('quality=banana&steps=abc&omega=9'), { keepOpen: true });
-    const state = await shot.page.evaluate(() => ({ preset: window.raylab.quality.preset, defines: window.raylab.stage.defines }));
+    const state = await shot.page.evaluate(() => ({
+      preset: window.raylab.quality.preset,
+      defines: window.raylab.stage.pass.defines,
+    }));
     await shot.page.close();
     expect(shot.problems).toEqual([]);
     expect(shot.warnings.some((w) => w.includes('?quality=banana'))).toBe(true);
@@ -49,7 +58,7 @@ describe('quality presets, knobs and views', () => {
 
     const live = await capturePage(browser, csg(''), { keepOpen: true });
     const errors = await live.page.evaluate(() => window.raylab.setQuality({ live: true }).length);
-    const defines = await live.page.evaluate(() => window.raylab.stage.defines);
+    const defines = await live.page.evaluate(() => window.raylab.stage.pass.defines);
     const image = await live.page.evaluate(async () => {
       await window.raylab.stage.nextFrame();
       return true;
@@ -58,7 +67,11 @@ describe('quality presets, knobs and views', () => {
     await live.page.close();
     expect(errors).toBe(0);
     expect(image).toBe(true);
-    expect(defines).toMatchObject({ RAYMARCH_STEPS: 'raymarchSteps', RAYMARCH_MAX_STEPS: '2048', RAYMARCH_HIT_EPSILON: 'raymarchHitEpsilon' });
+    expect(defines).toMatchObject({
+      RAYMARCH_STEPS: 'raymarchSteps',
+      RAYMARCH_MAX_STEPS: '2048',
+      RAYMARCH_HIT_EPSILON: 'raymarchHitEpsilon',
+    });
     expect(Buffer.from(pixels).length).toBeGreaterThan(1000);
   });
 

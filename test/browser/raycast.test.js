@@ -1,19 +1,10 @@
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { launchBrowser } from '../helpers/capture.js';
+import { launchBrowser } from '../../src/testing/capture.js';
 import { runKernel } from '../helpers/readback.js';
 import { mulberry32 } from '../helpers/random.js';
 
 // 8 x 8 map, row y = 0 first; 1 = wall. The border keeps every ray inside.
-const MAP = [
-  '11111111',
-  '10000001',
-  '10110001',
-  '10000101',
-  '10000001',
-  '10011001',
-  '10000001',
-  '11111111',
-];
+const MAP = ['11111111', '10000001', '10110001', '10000101', '10000001', '10011001', '10000001', '11111111'];
 const wall = (x, y) => x < 0 || y < 0 || x >= 8 || y >= 8 || MAP[y][x] === '1';
 
 const KERNEL = `
@@ -51,7 +42,12 @@ function reference(ox, oy, dx, dy) {
       const exit = Math.min(sx[1], sy[1]);
       if (!(enter < exit) || exit <= 0) continue;
       if (!best || enter < best.t) {
-        best = { t: enter, side: sx[0] >= sy[0] ? 0 : 1, cell: [x, y], tie: Math.abs(sx[0] - sy[0]) / Math.max(1, enter) };
+        best = {
+          t: enter,
+          side: sx[0] >= sy[0] ? 0 : 1,
+          cell: [x, y],
+          tie: Math.abs(sx[0] - sy[0]) / Math.max(1, enter),
+        };
       }
     }
   }
@@ -82,7 +78,12 @@ describe('raycastGrid (DDA) against a float64 slab reference', () => {
       rays.push([cx + random(), cy + random(), Math.cos(angle) * length, Math.sin(angle) * length]);
     }
     // Exactly 0, 90, 180 and 270 degrees, from cell interiors and from points on grid lines.
-    const axes = [[1, 0], [0, 1], [-1, 0], [0, -1]];
+    const axes = [
+      [1, 0],
+      [0, 1],
+      [-1, 0],
+      [0, -1],
+    ];
     for (const [cx, cy] of empty) {
       for (const [dx, dy] of axes) {
         rays.push([cx + 0.5, cy + 0.5, dx, dy]);
@@ -109,7 +110,9 @@ describe('raycastGrid (DDA) against a float64 slab reference', () => {
       expect([cx, cy, side], `cell and side for ray ${ray}`).toEqual([...ref.cell, ref.side]);
     });
     expect(ties / valid.length).toBeLessThan(0.01);
-    console.log(`raycastGrid: ${valid.length} rays, worst relative t error ${worst.toExponential(2)}, ${ties} corner ties`);
+    console.log(
+      `raycastGrid: ${valid.length} rays, worst relative t error ${worst.toExponential(2)}, ${ties} corner ties`,
+    );
   });
 
   it('reports an origin inside a wall, and no wall within the step budget', async () => {

@@ -1,8 +1,8 @@
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
 import { PNG } from 'pngjs';
 import { demoPath, demos } from '../../demos/demos.js';
-import { capturePage, launchBrowser, lumaSpread } from '../helpers/capture.js';
-import { captureQuery, compareWithGolden } from '../helpers/goldens.js';
+import { capturePage, launchBrowser, lumaSpread } from '../../src/testing/capture.js';
+import { captureQuery, compareWithGolden } from '../../src/testing/goldens.js';
 
 const siteUrl = inject('siteUrl');
 let browser;
@@ -27,7 +27,10 @@ describe('every demo through the capture contract', () => {
 
       const result = compareWithGolden(slug, first.png);
       expect(result.missing, `no golden for ${slug}: run npm run screenshots, look at it, commit it`).toBe(false);
-      expect(result.share, `${slug} differs from its golden on ${result.differing} pixels; see ${result.output}`).toBeLessThanOrEqual(0.001);
+      expect(
+        result.share,
+        `${slug} differs from its golden on ${result.differing} pixels; see ${result.output}`,
+      ).toBeLessThanOrEqual(0.001);
 
       // The same frame drawn again from scratch (an accumulating scene gathers its samples anew)
       // must be the same pixels: no state carried over, no clock read.

@@ -4,7 +4,14 @@
  * `window.__gl.live()` → { programs, shaders, textures, framebuffers, renderbuffers, buffers }.
  */
 export function countGlObjects() {
-  const kinds = { programs: 'Program', shaders: 'Shader', textures: 'Texture', framebuffers: 'Framebuffer', renderbuffers: 'Renderbuffer', buffers: 'Buffer' };
+  const kinds = {
+    programs: 'Program',
+    shaders: 'Shader',
+    textures: 'Texture',
+    framebuffers: 'Framebuffer',
+    renderbuffers: 'Renderbuffer',
+    buffers: 'Buffer',
+  };
   const live = Object.fromEntries(Object.keys(kinds).map((k) => [k, new Set()]));
   for (const proto of [globalThis.WebGL2RenderingContext?.prototype, globalThis.WebGLRenderingContext?.prototype]) {
     if (!proto) continue;

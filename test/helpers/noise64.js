@@ -82,6 +82,7 @@ export function gradientNoise3D(x, y, z) {
     return r * Math.cos(angle) * (f[0] - i) + r * Math.sin(angle) * (f[1] - j) + gz * (f[2] - k);
   };
   const u = f.map(fade);
-  const zSlice = (k) => mix(mix(corner(0, 0, k), corner(1, 0, k), u[0]), mix(corner(0, 1, k), corner(1, 1, k), u[0]), u[1]);
+  const zSlice = (k) =>
+    mix(mix(corner(0, 0, k), corner(1, 0, k), u[0]), mix(corner(0, 1, k), corner(1, 1, k), u[0]), u[1]);
   return mix(zSlice(0), zSlice(1), u[2]);
 }

@@ -1,6 +1,6 @@
 import path from 'node:path';
-import { bundleGlsl } from '../../src/glslBundle.js';
-import { ROOT } from './site.js';
+import { bundleGlsl } from '../../src/glsl/bundle.js';
+import { ROOT } from '../../src/testing/site.js';
 
 /**
  * Float read-back: runs a GLSL kernel once per input on the GPU of a Chromium page and reads
@@ -54,7 +54,13 @@ export async function runKernel(page, { glsl, count, inputs = [], basedir = path
       ].join('\n');
       const program = gl.createProgram();
       try {
-        gl.attachShader(program, compile(gl.VERTEX_SHADER, '#version 300 es\nvoid main() { vec2 p = vec2(gl_VertexID & 1, gl_VertexID >> 1); gl_Position = vec4(p * 4.0 - 1.0, 0.0, 1.0); }'));
+        gl.attachShader(
+          program,
+          compile(
+            gl.VERTEX_SHADER,
+            '#version 300 es\nvoid main() { vec2 p = vec2(gl_VertexID & 1, gl_VertexID >> 1); gl_Position = vec4(p * 4.0 - 1.0, 0.0, 1.0); }',
+          ),
+        );
         gl.attachShader(program, compile(gl.FRAGMENT_SHADER, fragment));
       } catch (error) {
         return { error: error.message };

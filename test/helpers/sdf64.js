@@ -62,7 +62,12 @@ export function sdBox(p, b) {
 
 /** Rounded box: the box shrunk by r, grown by a sphere of radius r (Minkowski sum). */
 export function sdRoundBox(p, b, r) {
-  return sdBox(p, b.map((v) => v - r)) - r;
+  return (
+    sdBox(
+      p,
+      b.map((v) => v - r),
+    ) - r
+  );
 }
 
 /** Cylinder along y: a rectangle (r, h) in the (radius, y) half-plane, revolved. */
@@ -76,7 +81,11 @@ export function sdCappedCone(p, h, r1, r2) {
   const rho = hypot(p[0], p[2]);
   const y = p[1];
   // The axis edge is not part of the surface: distances only to the other three edges.
-  const near = Math.min(segment2(rho, y, 0, -h, r1, -h), segment2(rho, y, r1, -h, r2, h), segment2(rho, y, r2, h, 0, h));
+  const near = Math.min(
+    segment2(rho, y, 0, -h, r1, -h),
+    segment2(rho, y, r1, -h, r2, h),
+    segment2(rho, y, r2, h, 0, h),
+  );
   const edge = h > 0 ? r1 + ((r2 - r1) * (y + h)) / (2 * h) : Math.max(r1, r2);
   const inside = Math.abs(y) <= h && rho <= edge;
   return inside ? -near : near;

@@ -18,7 +18,8 @@ export function sampleSurface(g, lo, hi, n) {
   const at = (i, j, k) => [lo[0] + i * step[0], lo[1] + j * step[1], lo[2] + k * step[2]];
   const values = new Float64Array((n + 1) ** 3);
   const index = (i, j, k) => (i * (n + 1) + j) * (n + 1) + k;
-  for (let i = 0; i <= n; i++) for (let j = 0; j <= n; j++) for (let k = 0; k <= n; k++) values[index(i, j, k)] = g(at(i, j, k));
+  for (let i = 0; i <= n; i++)
+    for (let j = 0; j <= n; j++) for (let k = 0; k <= n; k++) values[index(i, j, k)] = g(at(i, j, k));
   const out = [];
   const bisect = (a, b, ga) => {
     let x0 = a;

@@ -3,8 +3,8 @@ import path from 'node:path';
 import { describe, expect, it } from 'vitest';
 import { demoPath, demos } from '../../demos/demos.js';
 // Loaded first: it makes glslify-bundle read GLSL ES 3.00 in Node, as the site's alias does in the page.
-import { bundleGlsl } from '../../src/glslBundle.js';
-import { createBundler, resolveRequire } from '../../src/editor/browserGlslify.js';
+import { bundleGlsl } from '../../src/glsl/bundle.js';
+import { createBundler, resolveRequire } from '../../src/glsl/pageBundle.js';
 import { MAX_SOURCE_BYTES, ShareLinkError, decodeShareHash, encodeShareHash } from '../../src/editor/share.js';
 
 const ROOT = path.resolve(import.meta.dirname, '../..');

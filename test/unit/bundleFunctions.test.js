@@ -1,7 +1,7 @@
 import path from 'node:path';
 import { describe, expect, it } from 'vitest';
 import { demoPath, demos } from '../../demos/demos.js';
-import { bundleGlsl } from '../../src/glslBundle.js';
+import { bundleGlsl } from '../../src/glsl/bundle.js';
 
 const ROOT = path.resolve(import.meta.dirname, '../..');
 
@@ -9,7 +9,8 @@ const ROOT = path.resolve(import.meta.dirname, '../..');
 export function functionDefinitions(code) {
   const stripped = code.replace(/\/\*[\s\S]*?\*\//g, (m) => m.replace(/[^\n]/g, ' ')).replace(/\/\/[^\n]*/g, '');
   const out = [];
-  const pattern = /^[ \t]*(?:highp |mediump |lowp )?(?:void|float|int|uint|bool|[biu]?vec[234]|mat[234](?:x[234])?)\s+(\w+)\s*\(([^)]*)\)\s*\{/gm;
+  const pattern =
+    /^[ \t]*(?:highp |mediump |lowp )?(?:void|float|int|uint|bool|[biu]?vec[234]|mat[234](?:x[234])?)\s+(\w+)\s*\(([^)]*)\)\s*\{/gm;
   for (const m of stripped.matchAll(pattern)) out.push({ name: m[1], index: m.index, length: m[0].length });
   return { stripped, functions: out };
 }
@@ -32,10 +33,16 @@ describe('each demo bundles only what it calls', () => {
   }
 
   it('the check finds an uncalled function (it can fail)', () => {
-    const { stripped, functions } = functionDefinitions('float used(float x) { return x; }\nfloat unused(float x) { return x; }\nvoid main() { used(1.0); }\n');
+    const { stripped, functions } = functionDefinitions(
+      'float used(float x) { return x; }\nfloat unused(float x) { return x; }\nvoid main() { used(1.0); }\n',
+    );
     const names = functions.map((f) => f.name);
     expect(names).toEqual(['used', 'unused', 'main']);
-    const unusedOnes = functions.filter((f) => f.name !== 'main' && !new RegExp(`\\b${f.name}\\s*\\(`).test(stripped.slice(0, f.index) + stripped.slice(f.index + f.length)));
+    const unusedOnes = functions.filter(
+      (f) =>
+        f.name !== 'main' &&
+        !new RegExp(`\\b${f.name}\\s*\\(`).test(stripped.slice(0, f.index) + stripped.slice(f.index + f.length)),
+    );
     expect(unusedOnes.map((f) => f.name)).toEqual(['unused']);
   });
 });

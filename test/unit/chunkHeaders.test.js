@@ -39,24 +39,29 @@ describe('every chunk in shaders/', () => {
       for (const key of REQUIRED) expect(fields[key], `header field ${key}`).toBeTruthy();
       // Exactly one of exact (an exact distance, or a short statement for a chunk that is no
       // distance) and bound (a bound or an approximation).
-      expect(['exact', 'bound'].filter((key) => fields[key]), 'exact: or bound:').toHaveLength(1);
+      expect(
+        ['exact', 'bound'].filter((key) => fields[key]),
+        'exact: or bound:',
+      ).toHaveLength(1);
       expect(source, 'no reference the reader cannot follow').not.toMatch(UNSOURCED);
 
       // The cap.
-      for (const line of header.lines) expect(line.length, `header line over ${MAX_LINE}: ${line}`).toBeLessThanOrEqual(MAX_LINE);
+      for (const line of header.lines)
+        expect(line.length, `header line over ${MAX_LINE}: ${line}`).toBeLessThanOrEqual(MAX_LINE);
       for (const [key, lines] of Object.entries(fieldLines)) {
         if (key === 'options') continue;
         const most = ONE_LINE.includes(key) ? 1 : MAX_FIELD_LINES;
         expect(lines.length, `${key}: at most ${most} lines`).toBeLessThanOrEqual(most);
       }
 
-      // `use` names the export and matches its definition's signature (its first line; the
-      // next lines say what is bound at require time).
-      const use = /^(\w+)\s+(\w+)\s*\((.*)\)$/.exec(fieldLines.use[0]);
+      // `use` names the export and matches its definition's signature (its first lines, up to
+      // the closing parenthesis; the next lines say what is bound at require time).
+      const signature = signatureLines(fieldLines.use).join(' ');
+      const use = /^(\w+)\s+(\w+)\s*\((.*)\)$/.exec(signature);
       expect(use, 'use: <type> <name>(<params>)').not.toBeNull();
       expect(use[2]).toBe(exportName);
       const definition = new RegExp(`\\b${use[1]}\\s+${exportName}\\s*\\(([^)]*)\\)\\s*\\{`).exec(source);
-      expect(definition, `definition of ${fieldLines.use[0]}`).not.toBeNull();
+      expect(definition, `definition of ${signature}`).not.toBeNull();
       expect(definition[1].replace(/\s+/g, ' ').trim()).toBe(use[3].replace(/\s+/g, ' ').trim());
     });
 
@@ -69,7 +74,9 @@ describe('every chunk in shaders/', () => {
       expect(new Set(listed).size, 'each option once').toBe(listed.length);
       for (const option of header.options) {
         expect(option.name, 'options are prefixed by their module').toMatch(new RegExp(`^${folder.toUpperCase()}_`));
-        const values = [...source.matchAll(new RegExp(`^\\s*#define\\s+${option.name}\\s+(.+?)\\s*$`, 'gm'))].map((m) => m[1]);
+        const values = [...source.matchAll(new RegExp(`^\\s*#define\\s+${option.name}\\s+(.+?)\\s*$`, 'gm'))].map(
+          (m) => m[1],
+        );
         if (declared.includes(option.name)) {
           // The default given is the #define's value (values, for a default chosen by #ifdef: `A or 128`).
           expect(option.default.split(' or ').sort(), `${option.name}'s default`).toEqual(values.sort());
@@ -85,6 +92,16 @@ describe('every chunk in shaders/', () => {
     });
   }
 });
+
+/** The lines of a `use` field that hold the signature: up to the one that closes its parenthesis. */
+function signatureLines(lines) {
+  let depth = 0;
+  for (let i = 0; i < lines.length; i++) {
+    depth += (lines[i].match(/\(/g) ?? []).length - (lines[i].match(/\)/g) ?? []).length;
+    if (depth <= 0) return lines.slice(0, i + 1);
+  }
+  return lines;
+}
 
 describe('shaders/README.md', () => {
   it('carries the reference generated from the current headers (npm run docs)', () => {

@@ -2,7 +2,7 @@ import fs from 'node:fs';
 import path from 'node:path';
 import { describe, expect, it } from 'vitest';
 import { demoPath, demos, pages } from '../../demos/demos.js';
-import { bundleGlsl } from '../../src/glslBundle.js';
+import { bundleGlsl } from '../../src/glsl/bundle.js';
 
 const ROOT = path.resolve(import.meta.dirname, '../..');
 
@@ -17,10 +17,23 @@ describe('the demo list', () => {
     }
   });
 
-  it("lists the blog post's seven demos and the chapter's eight", () => {
+  it('lists the fifteen demos in gallery order: seven after "ray marching (with THREE.js)", then eight ray models', () => {
     expect(demos.map((d) => d.slug)).toEqual([
-      'sphere', 'csg', 'blend', 'primitives', 'mouse', 'moving', 'walker',
-      'raycast', 'raytrace', 'pathtrace', 'spheres', 'marching', 'noise', 'clouds', 'methods',
+      'sphere',
+      'csg',
+      'blend',
+      'primitives',
+      'mouse',
+      'moving',
+      'walker',
+      'raycast',
+      'raytrace',
+      'pathtrace',
+      'spheres',
+      'marching',
+      'noise',
+      'clouds',
+      'methods',
     ]);
   });
 
@@ -31,7 +44,8 @@ describe('the demo list', () => {
       .map((e) => e.name)
       .sort();
     expect(folders).toEqual([...demos, ...pages].map((d) => d.slug).sort());
-    for (const { slug } of pages) expect(fs.existsSync(path.join(ROOT, demoPath(slug), 'index.html')), `${slug}/index.html`).toBe(true);
+    for (const { slug } of pages)
+      expect(fs.existsSync(path.join(ROOT, demoPath(slug), 'index.html')), `${slug}/index.html`).toBe(true);
     for (const { slug } of demos) {
       for (const file of ['index.html', 'main.js', 'scene.glsl']) {
         expect(fs.existsSync(path.join(ROOT, demoPath(slug), file)), `${slug}/${file}`).toBe(true);

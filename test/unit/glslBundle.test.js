@@ -1,7 +1,7 @@
 import path from 'node:path';
 import { describe, expect, it } from 'vitest';
-import { bundleGlsl } from '../../src/glslBundle.js';
-import { bundleFiles, parseShaderLog } from '../../src/shaderErrors.js';
+import { bundleGlsl } from '../../src/glsl/bundle.js';
+import { bundleFiles, parseShaderLog } from '../../src/runtime/shaderErrors.js';
 
 const ROOT = path.resolve(import.meta.dirname, '../..');
 const fixture = (name) => path.join(ROOT, 'test/fixtures/glsl', name);
@@ -75,7 +75,7 @@ describe('bundleGlsl', () => {
 });
 
 describe('parseShaderLog without a bundle', () => {
-  it('counts lines from the start of the author source, past three.js\'s prefix', () => {
+  it("counts lines from the start of the author source, past three.js's prefix", () => {
     const source = 'void main() {\n  gl_FragColor = vec4(1.0)\n}';
     const [error] = parseShaderLog("ERROR: 0:12: '}' : syntax error", source, 10);
     expect(error).toMatchObject({ file: null, line: 2 });

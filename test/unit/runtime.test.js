@@ -1,7 +1,7 @@
 import { describe, expect, it } from 'vitest';
-import { parseCaptureParams } from '../../src/captureParams.js';
-import { Clock } from '../../src/Clock.js';
-import { Mouse } from '../../src/Mouse.js';
+import { parseCaptureParams } from '../../src/scene/captureParams.js';
+import { Clock } from '../../src/runtime/Clock.js';
+import { Mouse } from '../../src/runtime/Mouse.js';
 
 describe('Clock', () => {
   it('advances only while running, in float64 seconds', () => {
@@ -29,7 +29,7 @@ describe('Clock', () => {
   });
 });
 
-describe('Mouse, in Shadertoy\'s iMouse layout', () => {
+describe("Mouse, in Shadertoy's iMouse layout", () => {
   it('is all zero before any press', () => {
     expect(new Mouse().toUniform(320, 180)).toEqual([0, 0, 0, 0]);
   });

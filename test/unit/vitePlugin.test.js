@@ -1,7 +1,7 @@
 import path from 'node:path';
 import { createRequire } from 'node:module';
 import { describe, expect, it } from 'vitest';
-import { glslify, stripGlslComments } from '../../src/vitePluginGlslify.js';
+import { glslify, stripGlslComments } from '../../src/glsl/vitePlugin.js';
 
 const ROOT = path.resolve(import.meta.dirname, '../..');
 const require = createRequire(import.meta.url);
@@ -24,7 +24,7 @@ function transformWith(file) {
 /** Comments replaced by their line breaks, one character at a time; the files header kept. */
 function scanOutComments(text) {
   let out = '';
-  for (let i = 0; i < text.length; ) {
+  for (let i = 0; i < text.length;) {
     if (text.startsWith('// glslify-files:', i)) {
       const end = text.indexOf('\n', i);
       out += text.slice(i, end);
@@ -58,10 +58,21 @@ describe('stripGlslComments (the element build)', () => {
 describe('the Vite glslify plugin', () => {
   it('turns a .glsl import into the bundled string and watches every chunk of its tree', async () => {
     const { result, watched } = transformWith(path.join(ROOT, 'demos/sphere/scene.glsl'));
-    expect(watched).toEqual(['shaders/sdf/sdSphere.glsl', 'shaders/raymarch/raymarch.glsl', 'shaders/raymarch/raymarchSpan.glsl']);
-    const mod = await import(`data:text/javascript,${encodeURIComponent(result.code.replace(/if \(import\.meta\.hot\)[\s\S]*$/, ''))}`);
+    expect(watched).toEqual([
+      'shaders/sdf/sdSphere.glsl',
+      'shaders/raymarch/raymarch.glsl',
+      'shaders/raymarch/raymarchSpan.glsl',
+    ]);
+    const mod = await import(
+      `data:text/javascript,${encodeURIComponent(result.code.replace(/if \(import\.meta\.hot\)[\s\S]*$/, ''))}`
+    );
     expect(mod.default).toMatch(/float sdSphere\(vec3 p, float r\)/);
-    expect(mod.files).toEqual(['demos/sphere/scene.glsl', 'shaders/sdf/sdSphere.glsl', 'shaders/raymarch/raymarch.glsl', 'shaders/raymarch/raymarchSpan.glsl']);
+    expect(mod.files).toEqual([
+      'demos/sphere/scene.glsl',
+      'shaders/sdf/sdSphere.glsl',
+      'shaders/raymarch/raymarch.glsl',
+      'shaders/raymarch/raymarchSpan.glsl',
+    ]);
     expect(result.code).toContain('import.meta.hot.accept');
   });
 

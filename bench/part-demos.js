@@ -1,0 +1,77 @@
+// The bench's `demos` part: every setting of a demo's plan (bench/plan.js) compiled and read
+// back once, then all timed interleaved, so that drift in the machine's load falls on all
+// of them alike; masks compared against plain sphere tracing for the over-relaxation rows.
+import { median, quantile } from '../src/runtime/stats.js';
+import { demoPath } from '../demos/demos.js';
+import { configure, keepVariant, maskDifference, measureSetting, releaseVariants, timeRounds } from './measure.js';
+import { demoPlan } from './plan.js';
+
+// One setting's round figures: median and quartiles over rounds (the rounds kept too, so
+// that two settings can be compared round by round).
+function summarize({ ms, gpuMs }) {
+  return {
+    ms: median(ms),
+    msQ1: quantile(ms, 0.25),
+    msQ3: quantile(ms, 0.75),
+    gpuMs: gpuMs ? median(gpuMs) : null,
+    rounds: ms.map((v) => Math.round(v * 100) / 100),
+  };
+}
+
+// Compiles and reads back each setting once against the reference, keeping its program.
+async function compilePlan(bench, page, slug, plan) {
+  const reference = await measureSetting(page, { preset: 'reference', live: false, defines: {} }, null);
+  const rows = [];
+  for (const { id, label, kind, settings } of plan) {
+    const full = { defines: {}, live: false, ...settings };
+    const { result, mask } = kind === 'cost' ? { result: {}, mask: null } : await measureSetting(page, full, reference);
+    if (kind === 'cost') await configure(page, { view: 'off', ...full });
+    await keepVariant(page, id);
+    rows.push({ id, label, kind, settings, ...result, mask });
+    if (kind !== 'cost')
+      bench.log(`${slug} ${label}: ${result.meanSteps.toFixed(1)} steps, rmse ${result.rmse.toExponential(2)}`);
+  }
+  return rows;
+}
+
+// Times the kept programs interleaved, then frees them and leaves the page on balanced.
+async function timePlan(bench, page, slug, rows) {
+  const started = Date.now();
+  const times = await timeRounds(
+    page,
+    rows.map((r) => r.id),
+    { rounds: bench.rounds, frames: bench.draws },
+  );
+  await releaseVariants(page);
+  await configure(page, { preset: 'balanced', live: false, view: 'off', defines: {} });
+  for (const row of rows) Object.assign(row, summarize(times[row.id]));
+  const balanced = rows.find((r) => r.id === 'preset:balanced');
+  bench.log(
+    `${slug}: ${rows.length} settings timed in ${bench.rounds} interleaved rounds (${((Date.now() - started) / 1000).toFixed(0)} s); balanced ${balanced.ms.toFixed(1)} ms [${balanced.msQ1.toFixed(1)}–${balanced.msQ3.toFixed(1)}]`,
+  );
+}
+
+// Masks against plain sphere tracing (omega 1) for the over-relaxation rows (sweep demos only).
+function masksVsPlain(rows) {
+  const byId = (id) => rows.find((r) => r.id === id);
+  const balanced = byId('preset:balanced');
+  const plain = byId('sweep:omega:1');
+  for (const row of rows) {
+    if (plain && (row.kind === 'sweep-omega' || row === balanced))
+      row.maskDiffVsPlain = maskDifference(row.mask, plain.mask);
+  }
+  const plainFromEye = byId('bounds:plain-unclipped');
+  const balancedFromEye = byId('bounds:unclipped');
+  if (plainFromEye && balancedFromEye)
+    balancedFromEye.maskDiffVsPlain = maskDifference(balancedFromEye.mask, plainFromEye.mask);
+}
+
+/** Demo `slug`'s rows, masks left out: every setting's steps, error and round-by-round times. */
+export async function measureDemo(bench, slug, sweeps) {
+  const page = await bench.open(demoPath(slug));
+  const rows = await compilePlan(bench, page, slug, demoPlan(slug, sweeps));
+  await timePlan(bench, page, slug, rows);
+  masksVsPlain(rows);
+  await page.close();
+  return rows.map(({ mask, ...rest }) => rest);
+}

@@ -1,0 +1,81 @@
+// One SVG plot per demo for the report: error against time on log-log axes, the Pareto
+// points ringed and joined, coloured by the kind of row.
+import { pareto } from './rows.js';
+
+const W = 700;
+const H = 340;
+const m = { l: 64, r: 156, t: 28, b: 44 }; // the legend right of the plot, clear of its points
+const colour = {
+  preset: '#1f77b4',
+  baseline: '#d62728',
+  'sweep-steps': '#8c8c8c',
+  'sweep-eps': '#bcbd22',
+  'sweep-releps': '#17becf',
+  'sweep-omega': '#9467bd',
+  uniforms: '#ff7f0e',
+  bounds: '#2ca02c',
+};
+
+// Log scales fitted to the points, with a margin so that none sits on an axis.
+function scales(pts) {
+  const xs = pts.map((r) => Math.log10(r.ms));
+  const ys = pts.map((r) => Math.log10(r.rmse));
+  const [x0, x1] = [Math.min(...xs) - 0.05, Math.max(...xs) + 0.05];
+  const [y0, y1] = [Math.min(...ys) - 0.1, Math.max(...ys) + 0.1];
+  const px = (ms) => m.l + ((Math.log10(ms) - x0) / (x1 - x0)) * (W - m.l - m.r);
+  const py = (e) => H - m.b - ((Math.log10(e) - y0) / (y1 - y0)) * (H - m.t - m.b);
+  return { x0, x1, y0, y1, px, py };
+}
+
+// The frame, title, axes and their ticks (a quarter decade of ms, a decade of RMSE).
+function axes(slug, { x0, x1, y0, y1, px, py }) {
+  const out = [
+    `<svg xmlns="http://www.w3.org/2000/svg" width="${W}" height="${H}" viewBox="0 0 ${W} ${H}" font-family="sans-serif" font-size="11">`,
+    `<rect width="${W}" height="${H}" fill="white"/>`,
+    `<text x="${m.l}" y="16" font-size="13" font-weight="bold">${slug}: error against time (log-log)</text>`,
+    `<line x1="${m.l}" y1="${H - m.b}" x2="${W - m.r}" y2="${H - m.b}" stroke="black"/>`,
+    `<line x1="${m.l}" y1="${m.t}" x2="${m.l}" y2="${H - m.b}" stroke="black"/>`,
+    `<text x="${(W - m.r + m.l) / 2}" y="${H - 8}" text-anchor="middle">ms per frame</text>`,
+    `<text x="14" y="${(H - m.b + m.t) / 2}" text-anchor="middle" transform="rotate(-90 14 ${(H - m.b + m.t) / 2})">RMSE vs reference (linear RGB)</text>`,
+  ];
+  for (let e = Math.ceil(x0 * 4) / 4; e <= x1; e += 0.25) {
+    const v = 10 ** e;
+    out.push(
+      `<text x="${px(v)}" y="${H - m.b + 14}" text-anchor="middle">${v < 10 ? v.toFixed(1) : v.toFixed(0)}</text>`,
+    );
+  }
+  for (let e = Math.ceil(y0); e <= y1; e += 1)
+    out.push(`<text x="${m.l - 4}" y="${py(10 ** e) + 4}" text-anchor="end">1e${e}</text>`);
+  return out;
+}
+
+// The Pareto front as a dashed line, every point (presets and baselines named), and the legend.
+function points(pts, { px, py }) {
+  const front = pareto(pts).sort((a, b) => a.ms - b.ms);
+  const out = [
+    `<polyline fill="none" stroke="#444" stroke-dasharray="4 3" points="${front.map((r) => `${px(r.ms)},${py(r.rmse)}`).join(' ')}"/>`,
+  ];
+  for (const r of pts) {
+    const onFront = front.includes(r);
+    out.push(
+      `<circle cx="${px(r.ms)}" cy="${py(r.rmse)}" r="${onFront ? 5 : 3.5}" fill="${colour[r.kind] ?? 'black'}" stroke="${onFront ? 'black' : 'none'}"/>`,
+    );
+    if (r.kind === 'preset' || r.kind === 'baseline')
+      out.push(`<text x="${px(r.ms) + 7}" y="${py(r.rmse) - 5}">${r.label.split(' (')[0]}</text>`);
+  }
+  let ly = m.t + 4;
+  for (const [kind, c] of Object.entries(colour)) {
+    if (!pts.some((r) => r.kind === kind)) continue;
+    out.push(`<circle cx="${W - 140}" cy="${ly}" r="4" fill="${c}"/><text x="${W - 132}" y="${ly + 4}">${kind}</text>`);
+    ly += 14;
+  }
+  out.push(`<text x="${W - 140}" y="${ly + 6}">ringed: Pareto points</text>`, '</svg>');
+  return out;
+}
+
+/** The SVG text of one demo's plot; rows without an error (the reference) are left out. */
+export function plot(slug, rows) {
+  const pts = rows.filter((r) => r.rmse > 0);
+  const scale = scales(pts);
+  return [...axes(slug, scale), ...points(pts, scale)].join('\n');
+}

@@ -1,0 +1,139 @@
+// The report's sections other than the findings: the header (machine, method), presets and
+// baselines, each demo's table and frame-cost table, and the depth-range scene's tables.
+import { raymarchQuality } from '../demos/raymarchQuality.js';
+import { costBreakdown, exp, fmt, pareto, pct, rowById } from './rows.js';
+
+const presetText = (p) =>
+  `${p.steps} steps, hit ${p.eps}${p.releps ? ' × t' : ''}, ω ${p.omega}${p.autoomega ? ' (automatic, at most)' : ''}, normal epsilon ${p.neps} × t, ${p.shadow} shadow steps, ${p.ao} AO samples`;
+const referenceText = presetText(raymarchQuality.presets.reference);
+
+// The baselines' sources: the two texts whose marchers the bench measures raylab against.
+const BASELINE_SOURCES = {
+  blog: 'the blog post "ray marching (with THREE.js)" (barradeau.com, 2015)',
+  chapter: 'the book chapter on the ray model (its raymarching loop)',
+};
+
+/** The title, when and where it was measured, how, and the floor of an empty pass. */
+export function header(results) {
+  const m = results.machine;
+  return [
+    '# raylab benchmark: speed against accuracy',
+    '',
+    `Measured ${results.date.slice(0, 16).replace('T', ' ')} UTC in one run of \`npm run bench${results.quick ? ' -- --quick' : ''}\` (${fmt(results.seconds, 0)} s).`,
+    ...(results.reruns ?? []).map(
+      (r) =>
+        `Rerun since, with \`--only=${r.parts.join(',')}\`: ${r.date.slice(0, 16).replace('T', ' ')} UTC (${fmt(r.seconds, 0)} s).`,
+    ),
+    '',
+    `- Machine: ${m.cpu}, ${m.cores} cores, ${m.memoryGiB} GiB, ${m.platform}`,
+    `- Browser: ${m.browser}; renderer: ${m.renderer}; timer query: ${m.timerQuery ? 'yes' : 'no'}`,
+    `- Frames: ${results.size.join('x')} pixels, t = 1, mouse 0.6,0.5. Timing: every setting of a demo is compiled once, then all are drawn interleaved, ${results.rounds} rounds in which each setting is drawn ${results.draws ?? 1} times after an untimed draw on switching programs (the order rotated each round), each draw followed by a 1-pixel read; a round's figure is its fastest draw (load only ever adds time); "ms" is the median over rounds with the interquartile range in brackets, "GPU ms" the median of timer queries on the same draws. Ratios of two settings are taken round by round (median and quartiles), so load drift during a run cancels`,
+    `- Error: against the demo's \`reference\` preset (${referenceText}); RMSE over linear RGB of the displayed colour; "off" is the share of pixels where a channel differs by more than 2/255`,
+    `- Floor: an empty full-screen pass takes ${fmt(results.extra.empty.ms, 2)} ms (GPU ${fmt(results.extra.empty.gpuMs, 2)} ms)`,
+    '',
+    'On SwiftShader the GPU is the CPU, so absolute times are large and only ratios within this run mean anything.',
+    '',
+  ];
+}
+
+/** The presets section, from the demos' quality presets. */
+export function presets() {
+  return [
+    '## Presets',
+    '',
+    ...Object.entries(raymarchQuality.presets).map(([name, p]) => `- \`${name}\`: ${presetText(p)}`),
+    '',
+  ];
+}
+
+/** The baselines section, from the settings the rows were measured with. */
+export function baselines(results) {
+  const [slug, rows] = Object.entries(results.demos)[0] ?? [];
+  if (!rows) return [];
+  const text = (v) => `${v.steps} steps, hit ${v.eps}, ω ${v.omega}, ${v.shadow} shadow steps`;
+  return [
+    '## Baselines',
+    '',
+    "The marchers of the two source texts, for every march of the scene (primary and shadow rays): plain sphere tracing, a fixed hit epsilon, the hit at t + d (no slope refinement); normals and AO as in the balanced preset. They march the scene as the texts write it (not clipped: the floor in the distance, every ray from the eye); the ray-model chapter's loop in raylab's clipped scene is a row of its own.",
+    '',
+    ...Object.entries(BASELINE_SOURCES).map(
+      ([name, source]) => `- \`${name}\`: ${source}: ${text(rowById(rows, `baseline:${name}`, slug).settings.values)}`,
+    ),
+    '',
+  ];
+}
+
+/** One demo's section: its plot, its table of settings (cost rows left out), Pareto points in bold. */
+export function demoSection(slug, rows, plotDir) {
+  const out = [`## ${slug}`, '', `![${slug}: error against time](${plotDir}/${slug}.svg)`, ''];
+  out.push(
+    '| setting | kind | ms [IQR] | GPU ms | mean steps | max steps | out of steps | RMSE | off > 2/255 | mask vs reference |',
+    '| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |',
+  );
+  const front = pareto(rows.filter((r) => r.rmse > 0));
+  for (const r of rows) {
+    out.push(
+      `| ${front.includes(r) ? '**' + r.label + '**' : r.label} | ${r.kind} | ${fmt(r.ms)} [${fmt(r.msQ1)}–${fmt(r.msQ3)}] | ${fmt(r.gpuMs)} | ${fmt(r.meanSteps)} | ${fmt(r.maxSteps, 0)} | ${pct(r.outOfSteps)} | ${exp(r.rmse)} | ${pct(r.offShare)} | ${pct(r.maskDiff, 3)} |`,
+    );
+  }
+  out.push('', 'Bold: Pareto points (no other setting is both faster and more accurate).', '');
+  return out;
+}
+
+/** Where a demo's frame time goes, from its cost rows; none for a demo without them. */
+export function costSection(slug, all) {
+  // Only the sweep demos (primitives, csg) have cost rows; where they do, every part is needed.
+  const costs = all.some((r) => r.kind === 'cost')
+    ? ['balanced', 'chapter'].map((name) => [name, costBreakdown(all, name, slug)])
+    : [];
+  if (!costs.length) return [];
+  const out = [`### ${slug}: where a frame's time goes`, ''];
+  out.push(
+    'Each part is the median over rounds of the difference between two settings timed in the same rounds: the primary march alone (the raw debug view, which reads nothing else, so the compiler drops the rest), plus the normal (the normals view), plus shading without shadow and AO (shadow and AO samples 0), and the full frame less its soft shadow or its AO. The compiler optimizes each program on its own, so the parts need not add up to the frame, and the same code can split differently between neighbouring parts (compare normal plus shading in the two columns).',
+    '',
+  );
+  out.push(
+    `| part | ${costs.map(([name]) => `${name} ms`).join(' | ')} |`,
+    `| --- | ${costs.map(() => '---').join(' | ')} |`,
+  );
+  for (const part of Object.keys(costs[0][1].parts))
+    out.push(
+      `| ${part} | ${costs.map(([, c]) => `${fmt(c.parts[part])} (${pct(c.parts[part] / c.full, 0)})`).join(' | ')} |`,
+    );
+  out.push(`| whole frame | ${costs.map(([, c]) => fmt(c.full)).join(' | ')} |`, '');
+  return out;
+}
+
+/** Over-relaxation on the depth-range scene: plain against fixed and automatic ω. */
+export function depthRelaxSection(relax) {
+  const out = [
+    '## Over-relaxation on the depth-range scene',
+    '',
+    '| marcher | mean steps | max steps | out of steps | hit mask vs plain |',
+    '| --- | --- | --- | --- | --- |',
+  ];
+  for (const r of relax)
+    out.push(
+      `| ${r.auto ? `automatic ω, at most ${r.omega}` : r.omega === 1 ? 'plain (ω 1)' : `ω ${r.omega}`} | ${fmt(r.meanSteps, 2)} | ${fmt(r.maxSteps, 0)} | ${pct(r.outOfSteps)} | ${pct(r.maskDiffVsPlain, 3)} |`,
+    );
+  out.push('');
+  return out;
+}
+
+/** Fixed against relative epsilon on the depth-range scene. */
+export function depthRangeSection(depth) {
+  const out = [
+    '## Fixed against relative epsilon (depth range 1:170)',
+    '',
+    "The scene's floor checker is box-filtered over each pixel's footprint and its materials are picked by the nearest surface. An earlier run point-sampled the checker: the far floor aliased, so a hit a hundredth of a pixel off flipped a pixel between the two colours, and there the cheapest fixed epsilon (0.0015, 33.2 mean steps) beat the cheapest relative one (0.0001 × t, 33.9); that measured aliasing, not the hit test. (Picking the floor by height, p.y < 0.01, a test that depends on the hit epsilon, was replaced too; alone it changed none of these figures.)",
+    '',
+    '| hit test | mean steps | max steps | out of steps | RMSE | off > 2/255 |',
+    '| --- | --- | --- | --- | --- | --- |',
+  ];
+  for (const r of depth)
+    out.push(
+      `| ${r.label} | ${fmt(r.meanSteps)} | ${fmt(r.maxSteps, 0)} | ${pct(r.outOfSteps)} | ${exp(r.rmse)} | ${pct(r.offShare)} |`,
+    );
+  out.push('');
+  return out;
+}

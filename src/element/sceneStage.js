@@ -1,0 +1,37 @@
+import { Stage } from '../runtime/Stage.js';
+import { SharedOutput } from '../runtime/outputs.js';
+import { applyStageKnobs, sceneInputs } from '../scene/quality.js';
+import { raymarchQuality } from '../../demos/raymarchQuality.js';
+import { parseDpr, parseQuality } from './attributes.js';
+import { shadertoyInputs } from './shadertoy.js';
+
+/**
+ * The knob table the `quality` attribute picks from: the demo's, else (for a `src` or inline
+ * scene given a `quality`) the raymarch chunks' presets (demos/raymarchQuality.js).
+ */
+export function qualityState(element, scene) {
+  const table = scene.quality ?? (element.hasAttribute('quality') ? raymarchQuality : null);
+  if (!table) return { table: null, state: null };
+  const preset = parseQuality(element.getAttribute('quality'), table);
+  return { table, state: { preset, values: { ...table.presets[preset] }, live: false, view: 'off' } };
+}
+
+/** A Stage for `element`'s scene, drawn in the shared context's `renderer`, with its quality preset. */
+export function createStage(element, scene, renderer) {
+  const { table, state } = qualityState(element, scene);
+  const inputs = sceneInputs({ ...scene, quality: table }, state);
+  const toy = scene.shadertoy ? shadertoyInputs() : null;
+  const stage = new Stage(element.canvas, {
+    fragmentShader: inputs.fragmentShader,
+    defines: inputs.defines,
+    uniforms: { ...scene.uniforms, ...toy?.uniforms, ...inputs.uniforms },
+    glslVersion: scene.glslVersion ?? null,
+    accumulate: scene.accumulate ?? null,
+    builtins: toy?.builtins ?? {},
+    maxPixelRatio: parseDpr(element.getAttribute('dpr')),
+    output: new SharedOutput(element.canvas, renderer),
+    onErrors: (errors) => element.showErrors(errors),
+  });
+  if (table) applyStageKnobs(stage, table, state);
+  return stage;
+}

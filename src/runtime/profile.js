@@ -1,0 +1,114 @@
+/**
+ * Profiling a Stage's shader for the benchmark and the methods demo (pages load it on
+ * demand: window.raylab.profile()). Each function renders offscreen at the canvas's size,
+ * so the canvas, the accumulation and the uniforms are left as they were.
+ */
+import { FloatType, WebGLRenderTarget } from 'three';
+import { median } from './stats.js';
+
+/** A target at the canvas's size, in the accumulation's type for an accumulating scene (it writes sums). */
+function offscreen(stage, type = stage.accumulator?.type) {
+  stage.resize();
+  const { width, height } = stage.canvas;
+  return new WebGLRenderTarget(width, height, { depthBuffer: false, ...(type === undefined ? {} : { type }) });
+}
+
+/** Runs `body` with the uniforms in `overrides` set, then puts the old values back. */
+function withUniforms(stage, overrides, body) {
+  const saved = {};
+  for (const [name, value] of Object.entries(overrides)) {
+    saved[name] = stage.uniforms[name]?.value;
+    if (!stage.uniforms[name]) stage.uniforms[name] = { value };
+    else stage.uniforms[name].value = value;
+  }
+  try {
+    return body();
+  } finally {
+    for (const [name, value] of Object.entries(saved)) stage.uniforms[name].value = value;
+  }
+}
+
+/**
+ * Times `frames` renders (after three warm-ups: the first use links the program), each
+ * followed by a 1-pixel read so that the GPU has finished (gl.finish() returns at once on
+ * some drivers). @returns {{ median: number, samples: number[] }} milliseconds per frame
+ */
+export function timeFrames(stage, overrides = {}, frames = 5) {
+  const target = offscreen(stage);
+  const gl = stage.renderer.getContext();
+  const floats = stage.accumulator && stage.accumulator.precision !== 'uint8';
+  const read = () =>
+    gl.readPixels(
+      0,
+      0,
+      1,
+      1,
+      gl.RGBA,
+      floats ? gl.FLOAT : gl.UNSIGNED_BYTE,
+      floats ? new Float32Array(4) : new Uint8Array(4),
+    );
+  const times = withUniforms(stage, overrides, () => {
+    const out = [];
+    for (let i = 0; i < 3 + frames; i++) {
+      const start = performance.now();
+      stage.pass.draw(stage.renderer, target);
+      read();
+      if (i >= 3) out.push(performance.now() - start);
+    }
+    return out;
+  });
+  stage.renderer.setRenderTarget(null);
+  target.dispose();
+  return { median: median(times), samples: times };
+}
+
+/**
+ * Renders once into an RGBA32F target and reads it back: the raw numbers a shader writes
+ * (a debug view's steps and depths, say). @returns {Float32Array} rows from the bottom
+ */
+export function readFloatPixels(stage) {
+  const target = offscreen(stage, FloatType);
+  stage.pass.draw(stage.renderer, target);
+  const out = new Float32Array(target.width * target.height * 4);
+  stage.renderer.readRenderTargetPixels(target, 0, 0, target.width, target.height, out);
+  stage.renderer.setRenderTarget(null);
+  target.dispose();
+  return out;
+}
+
+/**
+ * Times `frames` renders with EXT_disjoint_timer_query_webgl2. @returns {Promise<number[]|null>}
+ * ms per frame; null without the extension, on a lost context or a disjoint interval
+ */
+export async function timeFramesGpu(stage, frames = 10) {
+  const gl = stage.renderer.getContext();
+  const ext = gl.getExtension('EXT_disjoint_timer_query_webgl2');
+  if (!ext || gl.isContextLost()) return null;
+  const target = offscreen(stage);
+  stage.pass.draw(stage.renderer, target);
+  const queries = [];
+  for (let i = 0; i < frames; i++) {
+    const query = gl.createQuery();
+    gl.beginQuery(ext.TIME_ELAPSED_EXT, query);
+    stage.pass.draw(stage.renderer, target);
+    gl.endQuery(ext.TIME_ELAPSED_EXT);
+    queries.push(query);
+  }
+  stage.renderer.setRenderTarget(null);
+  const times = await queryResults(gl, queries);
+  target.dispose();
+  return times && !gl.getParameter(ext.GPU_DISJOINT_EXT) ? times : null;
+}
+
+/** Each query's result in ms, once available; null if the context is lost meanwhile (no result ever comes). */
+async function queryResults(gl, queries) {
+  const times = [];
+  for (const query of queries) {
+    while (!gl.isContextLost() && !gl.getQueryParameter(query, gl.QUERY_RESULT_AVAILABLE))
+      await new Promise((r) => setTimeout(r, 5));
+    if (gl.isContextLost()) return null;
+    times.push(gl.getQueryParameter(query, gl.QUERY_RESULT) / 1e6);
+    gl.deleteQuery(query);
+  }
+  return times;
+}

@@ -1,0 +1,116 @@
+import GUI from 'lil-gui';
+
+/**
+ * The quality panel of a demo page (lil-gui): preset, raw knobs, debug view, render scale,
+ * adaptive resolution and a ms / fps readout. Presets and compile-time knobs recompile;
+ * moving a knob that has a uniform switches the shader to live knobs once, then only sets
+ * the uniform.
+ */
+export class QualityPanel {
+  /**
+   * @param {object} options
+   * @param {HTMLElement} options.container
+   * @param {import('../runtime/Stage.js').Stage} options.stage
+   * @param {object|null} options.quality the demo's knob table, or null (then only resolution and readout)
+   * @param {{ preset: string, values: object, view: string, live: boolean }} options.state
+   * @param {(state: object) => void} options.rebuild recompiles for the state
+   */
+  constructor({ container, stage, quality, state, rebuild }) {
+    this.stage = stage;
+    this.gui = new GUI({ container, title: 'quality', width: 260 });
+    this.readout = { timing: '…' };
+    this.gui.add(this.readout, 'timing').name('frame').disable().listen();
+    if (quality) this.addKnobs(quality, state, rebuild);
+    this.addResolution();
+  }
+
+  /** Preset, one control per knob, debug view. */
+  addKnobs(quality, state, rebuild) {
+    this.gui
+      .add(state, 'preset', Object.keys(quality.presets))
+      .name('preset')
+      .onChange((name) => {
+        state.values = { ...quality.presets[name] };
+        state.live = false;
+        rebuild(state);
+        this.gui.controllersRecursive().forEach((c) => c.updateDisplay());
+      });
+    const knobs = this.gui.addFolder('knobs').close();
+    for (const knob of quality.knobs)
+      if (state.values[knob.name] !== undefined) this.addKnob(knobs, knob, state, rebuild);
+    if (quality.views) {
+      this.gui
+        .add(
+          state,
+          'view',
+          Object.keys(quality.views).filter((v) => v !== 'raw'),
+        )
+        .name('debug view')
+        .onChange(() => rebuild(state));
+    }
+  }
+
+  addKnob(knobs, knob, state, rebuild) {
+    if (knob.type === 'bool') {
+      const proxy = { on: Boolean(state.values[knob.name]) };
+      knobs
+        .add(proxy, 'on')
+        .name(knob.label ?? knob.name)
+        .onChange((on) => {
+          state.values[knob.name] = on ? 1 : 0;
+          rebuild(state);
+        });
+      return;
+    }
+    const step = knob.type === 'int' ? 1 : (knob.max - knob.min) / 1000;
+    const max = knob.uniform ? knob.max : Math.min(knob.max, Math.max(64, state.values[knob.name] * 4));
+    const controller = knobs.add(state.values, knob.name, knob.min, max, step).name(knob.label ?? knob.name);
+    if (!knob.uniform) return void controller.onFinishChange(() => rebuild(state));
+    controller.onChange((value) => {
+      if (!state.live) {
+        state.live = true;
+        rebuild(state);
+      }
+      this.stage.setUniform(knob.uniform, value);
+    });
+  }
+
+  /** Render scale, adaptive resolution, and the frame-time readout it updates twice a second. */
+  addResolution() {
+    const stage = this.stage;
+    const resolution = this.gui.addFolder('resolution');
+    const res = { scale: stage.resolutionScale, adaptive: stage.adaptive.enabled, target: stage.adaptive.targetMs };
+    const scale = resolution
+      .add(res, 'scale', 0.1, 1, 0.01)
+      .decimals(2)
+      .name('render scale')
+      .onChange((v) => stage.setResolutionScale(v));
+    resolution
+      .add(res, 'adaptive')
+      .name('adaptive')
+      .onChange((on) => stage.setAdaptive({ enabled: on, targetMs: res.target }));
+    resolution
+      .add(res, 'target', 2, 200, 0.1)
+      .decimals(1)
+      .name('target ms')
+      .onChange((ms) => stage.setAdaptive({ targetMs: ms }));
+    this.interval = setInterval(() => {
+      const s = stage.stats();
+      const ms = s.msPerFrame;
+      const pinned = s.adaptive.pinned ? ' · pinned at floor' : '';
+      this.readout.timing =
+        ms === null
+          ? '…'
+          : `${ms.toFixed(1)} ms · ${(1000 / Math.max(ms, 1000 / 240)).toFixed(0)} fps · ${s.width}x${s.height}${pinned}`;
+      if (s.adaptive.enabled) {
+        res.scale = s.resolutionScale;
+        scale.updateDisplay();
+      }
+    }, 500);
+  }
+
+  dispose() {
+    clearInterval(this.interval);
+    this.gui.destroy();
+  }
+}

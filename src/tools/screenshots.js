@@ -1,0 +1,58 @@
+#!/usr/bin/env node
+// `npm run screenshots`: remakes the screenshot goldens (test/browser/goldens/<slug>.png)
+// and the gallery thumbnails (public/thumbs/<slug>.png) from the current shaders, through
+// the capture contract. Run it on purpose, look at every image it writes, then commit.
+// `npm run screenshots -- csg walker` remakes only those demos; `-- embed` only the Embed
+// page's golden (test/browser/goldens/embed.png; it has no thumbnail).
+import fs from 'node:fs';
+import path from 'node:path';
+import { demoPath, demos } from '../../demos/demos.js';
+import { capturePage, launchBrowser, lumaSpread } from '../testing/capture.js';
+import { captureQuery, GOLDEN_DIR } from '../testing/goldens.js';
+import { captureEmbedPage } from '../testing/embed.js';
+import { ROOT, serveBuiltSite } from '../testing/site.js';
+
+const only = process.argv.slice(2);
+const chosen = only.length ? demos.filter((d) => only.includes(d.slug)) : demos;
+const embed = only.length === 0 || only.includes('embed');
+if (chosen.length === 0 && !embed) {
+  console.error(`no demo named ${only.join(', ')}`);
+  process.exit(1);
+}
+const site = await serveBuiltSite();
+const browser = await launchBrowser();
+const thumbs = path.join(ROOT, 'public/thumbs');
+fs.mkdirSync(GOLDEN_DIR, { recursive: true });
+fs.mkdirSync(thumbs, { recursive: true });
+let failed = false;
+try {
+  for (const demo of chosen) {
+    const { slug } = demo;
+    const started = performance.now();
+    const shot = await capturePage(browser, `${site.url}${demoPath(slug)}${captureQuery(demo)}`);
+    const problems = [...shot.problems, ...shot.ready.errors.map((e) => e.message)];
+    if (problems.length || !shot.png || lumaSpread(shot.png) < 1) {
+      console.error(`${slug}: not written (${problems.join('; ') || 'flat frame'})`);
+      failed = true;
+      continue;
+    }
+    fs.writeFileSync(path.join(GOLDEN_DIR, `${slug}.png`), shot.buffer);
+    fs.writeFileSync(path.join(thumbs, `${slug}.png`), shot.buffer);
+    console.log(`${slug}: written (${Math.round(performance.now() - started)} ms)`);
+  }
+  if (embed) {
+    const shot = await captureEmbedPage(browser, site.url);
+    const problems = [...shot.problems, ...shot.ready.errors.map((e) => e.message)];
+    if (problems.length || lumaSpread(shot.png) < 1) {
+      console.error(`embed: not written (${problems.join('; ') || 'flat frame'})`);
+      failed = true;
+    } else {
+      fs.writeFileSync(path.join(GOLDEN_DIR, 'embed.png'), shot.buffer);
+      console.log('embed: written');
+    }
+  }
+} finally {
+  await browser.close();
+  await site.close();
+}
+process.exit(failed ? 1 : 0);
