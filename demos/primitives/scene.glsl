@@ -116,17 +116,9 @@ vec2 shapesRunnerUp(vec3 p) {
 #define RAYMARCH_RUNNER_UP 1
 #endif
 
-#pragma glslify: raymarch = require('../../shaders/raymarch/raymarch.glsl', map = sceneSDF, mapRunnerUp = sceneRunnerUp)
-#pragma glslify: calcNormal = require('../../shaders/raymarch/calcNormal.glsl', map = sceneSDF)
-#pragma glslify: raymarchOnFloor = require('../../shaders/raymarch/raymarchOnFloor.glsl', map = shapesSDF, mapRunnerUp = shapesRunnerUp)
-#pragma glslify: softShadow = require('../../shaders/raymarch/softShadow.glsl', map = sceneSDF)
-#pragma glslify: softShadowInBox = require('../../shaders/raymarch/softShadowInBox.glsl', map = shapesSDF)
-#pragma glslify: calcAOInBox = require('../../shaders/raymarch/calcAOInBox.glsl', map = sceneSDF)
 #pragma glslify: lookAt = require('../../shaders/raymarch/lookAt.glsl')
 #pragma glslify: cameraRay = require('../../shaders/raymarch/cameraRay.glsl')
 #pragma glslify: orbitEye = require('../../shaders/raymarch/orbitEye.glsl')
-#pragma glslify: skyColor = require('../../shaders/lighting/skyColor.glsl')
-#pragma glslify: sunAndSky = require('../../shaders/lighting/sunAndSky.glsl')
 #pragma glslify: linearToSrgb = require('../../shaders/lighting/linearToSrgb.glsl')
 #pragma glslify: debugView = require('../../shaders/raymarch/debugView.glsl')
 
@@ -137,6 +129,10 @@ vec3 albedo(vec3 p, float id) {
   return mix(vec3(0.35), hue, 0.7);
 }
 
+// SCENE_CLIP chooses renderOnFloor's marching (see above).
+#define RAYMARCH_FLOOR_CLIP SCENE_CLIP
+#pragma glslify: renderOnFloor = require('../../shaders/raymarch/renderOnFloor.glsl', map = sceneSDF, mapRunnerUp = sceneRunnerUp, shapes = shapesSDF, shapesRunnerUp = shapesRunnerUp, sceneId = sceneId, albedo = albedo)
+
 void main() {
   bool touched = any(notEqual(mouse, vec4(0.0)));
   vec2 m = touched ? mouse.xy / resolution : vec2(0.5, 0.5);
@@ -144,30 +140,8 @@ void main() {
   vec3 eye = orbitEye(target, 7.6, (m.x - 0.5) * 3.0, mix(0.1, 1.3, m.y));
   vec3 rd = cameraRay(lookAt(eye, target, 0.0), gl_FragCoord.xy, resolution, 45.0);
 
-  vec3 color = skyColor(rd, SUN);
-#if SCENE_CLIP
-  vec4 hit = raymarchOnFloor(eye, rd, 0.0, SHAPES_CENTRE, SHAPES_HALF);
-#else
-  vec4 hit = raymarch(eye, rd);
-#endif
-  vec3 n = vec3(0.0);
-  if (hit.z > 0.5) {
-    vec3 p = eye + rd * hit.x;
-    float id = sceneId(p).y;
-    // Past the height where h >= TOP - y >= PENUMBRA * t, nothing can shade the ray: stop there.
-    float shadowEnd = min(10.0, (TOP - p.y) / (SUN.y - PENUMBRA));
-#if SCENE_CLIP
-    n = id < 0.5 ? vec3(0.0, 1.0, 0.0) : calcNormal(p, RAYMARCH_NORMAL_EPSILON * hit.x);
-    // Only the shapes shade, and only where the ray passes within the penumbra's reach of them.
-    float shadow = softShadowInBox(p + n * 0.002, SUN, 0.02, shadowEnd, PENUMBRA, SHAPES_CENTRE, SHAPES_HALF);
-#else
-    n = calcNormal(p, RAYMARCH_NORMAL_EPSILON * hit.x);
-    float shadow = softShadow(p + n * 0.002, SUN, 0.02, shadowEnd, PENUMBRA);
-#endif
-    // Clipped, floor points far from the box take no AO samples (it is exactly 1 there).
-    float ao = calcAOInBox(p, n, SCENE_CLIP == 1 && id < 0.5, SHAPES_CENTRE, SHAPES_HALF);
-    color = sunAndSky(albedo(p, id), n, rd, SUN, shadow, ao);
-    color = mix(color, skyColor(rd, SUN), 1.0 - exp(-0.0008 * hit.x * hit.x));
-  }
+  vec4 hit;
+  vec3 n;
+  vec3 color = renderOnFloor(eye, rd, SUN, PENUMBRA, 0.0, TOP, SHAPES_CENTRE, SHAPES_HALF, 10.0, 0.0008, hit, n);
   gl_FragColor = vec4(debugView(linearToSrgb(color), hit, n, gl_FragCoord.xy, resolution), 1.0);
 }

@@ -1,0 +1,62 @@
+/*
+description: Shapes in a box on the floor y = floorY, marched, lit by sun and sky, shadowed, occluded and fogged
+use: vec3 renderOnFloor(vec3 eye, vec3 rd, vec3 sun, float penumbra, float floorY, float top, vec3 boxCentre,
+  vec3 boxHalf, float shadowMax, float fog, out vec4 hit, out vec3 n)
+  with, bound at require time: float map(vec3 p) the whole scene, float shapes(vec3 p) the shapes alone,
+  their runner-ups mapRunnerUp and shapesRunnerUp as for raymarchSpan, vec2 sceneId(vec3 p) (distance, id;
+  id 0 the floor) and vec3 albedo(vec3 p, float id)
+options:
+  - RAYMARCH_FLOOR_CLIP: 1, 1 marches only the box and hits the floor analytically; 0 marches it all
+  - RAYMARCH_NORMAL_EPSILON: 0.0005, as calcNormal's: the normal's step per unit of hit distance
+exact: as raymarchOnFloor (clipped) or raymarch; needs every shape inside the box and below top
+returns: linear colour; hit as raymarch returns it and n the surface normal (0 on a miss) for debugView
+range: |rd| = 1; eye above the floor; sun.y > penumbra; fog >= 0 (the density of exp(-fog t^2))
+source: shading as https://iquilezles.org/articles/outdoorslighting/; the clipping is our own (README.md)
+*/
+#ifndef RAYMARCH_FLOOR_CLIP
+#define RAYMARCH_FLOOR_CLIP 1
+#endif
+#ifndef RAYMARCH_NORMAL_EPSILON
+#define RAYMARCH_NORMAL_EPSILON 0.0005
+#endif
+
+#pragma glslify: raymarch = require('./raymarch.glsl', map = map, mapRunnerUp = mapRunnerUp)
+#pragma glslify: calcNormal = require('./calcNormal.glsl', map = map)
+#pragma glslify: raymarchOnFloor = require('./raymarchOnFloor.glsl', map = shapes, mapRunnerUp = shapesRunnerUp)
+#pragma glslify: softShadow = require('./softShadow.glsl', map = map)
+#pragma glslify: softShadowInBox = require('./softShadowInBox.glsl', map = shapes)
+#pragma glslify: calcAOInBox = require('./calcAOInBox.glsl', map = map)
+#pragma glslify: skyColor = require('../lighting/skyColor.glsl')
+#pragma glslify: sunAndSky = require('../lighting/sunAndSky.glsl')
+
+vec3 renderOnFloor(vec3 eye, vec3 rd, vec3 sun, float penumbra, float floorY, float top, vec3 boxCentre,
+                   vec3 boxHalf, float shadowMax, float fog, out vec4 hit, out vec3 n) {
+  vec3 color = skyColor(rd, sun);
+#if RAYMARCH_FLOOR_CLIP
+  hit = raymarchOnFloor(eye, rd, floorY, boxCentre, boxHalf);
+#else
+  hit = raymarch(eye, rd);
+#endif
+  n = vec3(0.0);
+  if (hit.z > 0.5) {
+    vec3 p = eye + rd * hit.x;
+    float id = sceneId(p).y;
+    // Past the height where h >= top - y >= penumbra * t, nothing can shade the ray: stop there.
+    float shadowEnd = min(shadowMax, (top - p.y) / (sun.y - penumbra));
+#if RAYMARCH_FLOOR_CLIP
+    n = id < 0.5 ? vec3(0.0, 1.0, 0.0) : calcNormal(p, RAYMARCH_NORMAL_EPSILON * hit.x);
+    // Only the shapes shade, and only where the ray passes within the penumbra's reach of them.
+    float shadow = softShadowInBox(p + n * 0.002, sun, 0.02, shadowEnd, penumbra, boxCentre, boxHalf);
+#else
+    n = calcNormal(p, RAYMARCH_NORMAL_EPSILON * hit.x);
+    float shadow = softShadow(p + n * 0.002, sun, 0.02, shadowEnd, penumbra);
+#endif
+    // Clipped, floor points far from the box take no AO samples (it is exactly 1 there).
+    float ao = calcAOInBox(p, n, RAYMARCH_FLOOR_CLIP == 1 && id < 0.5, boxCentre, boxHalf);
+    color = sunAndSky(albedo(p, id), n, rd, sun, shadow, ao);
+    color = mix(color, skyColor(rd, sun), 1.0 - exp(-fog * hit.x * hit.x));
+  }
+  return color;
+}
+
+#pragma glslify: export(renderOnFloor)
