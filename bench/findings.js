@@ -6,7 +6,7 @@ import { costBreakdown, exp, fmt, pct, ratio, rowById, spread } from './rows.js'
 const verdict = (ok) => (ok ? '**holds**' : '**does not hold**');
 
 // Balanced against the ray-model chapter's loop: the speed claim, where the speed comes from,
-// the frame parts and the fastest setting at the chapter's error.
+// the frame parts and the fastest setting at the ray-model chapter's error.
 function chapterFindings(slug, rows, row) {
   const lines = [];
   const balanced = row('preset:balanced');
@@ -21,7 +21,7 @@ function chapterFindings(slug, rows, row) {
   const unclipped = row('bounds:unclipped');
   const chapterClipped = row('bounds:chapter-clipped');
   lines.push(
-    `  Where it comes from: the ray-model chapter's loop marches the scene as the blog post and the chapter write it, the floor in the distance and every ray from the eye; balanced marches only where rays cross the shapes' box, hits the floor analytically and skips shadow and AO where nothing can reach (\`SCENE_CLIP\`, \`raymarchOnFloor\`). Balanced without the clip: ${spread(unclipped)}, RMSE ${exp(unclipped.rmse)}, chapter over it ${ratio(chapter, unclipped).text}. The ray-model chapter's loop with the clip: ${spread(chapterClipped)}, RMSE ${exp(chapterClipped.rmse)}, ${ratio(chapterClipped, balanced).text} balanced's time. So modelling only what the scene needs gives ${ratio(unclipped, balanced).text}, the marcher's knobs (hit test, over-relaxation, steps) ${ratio(chapterClipped, balanced).text}: on this renderer the marcher alone is not 1.5× the ray-model chapter's at equal error.`,
+    `  Where it comes from: the ray-model chapter's loop marches the scene as the blog post and the ray-model chapter write it, the floor in the distance and every ray from the eye; balanced marches only where rays cross the shapes' box, hits the floor analytically and skips shadow and AO where nothing can reach (\`SCENE_CLIP\`, \`raymarchOnFloor\`). Balanced without the clip: ${spread(unclipped)}, RMSE ${exp(unclipped.rmse)}, chapter over it ${ratio(chapter, unclipped).text}. The ray-model chapter's loop with the clip: ${spread(chapterClipped)}, RMSE ${exp(chapterClipped.rmse)}, ${ratio(chapterClipped, balanced).text} balanced's time. So modelling only what the scene needs gives ${ratio(unclipped, balanced).text}, the marcher's knobs (hit test, over-relaxation, steps) ${ratio(chapterClipped, balanced).text}: on this renderer the marcher alone is not 1.5× the ray-model chapter's at equal error.`,
   );
   const cost = costBreakdown(rows, 'chapter', slug);
   const costB = costBreakdown(rows, 'balanced', slug);

@@ -54,7 +54,7 @@ export const demos = [
     slug: 'spheres',
     title: 'Spheres',
     description:
-      "The chapter's raymarcher in three steps: one sphere, infinite repetition seen from 1000, a flight through it.",
+      'A raymarcher in three steps, after a book chapter on the ray model: a sphere, repetition seen from 1000, a flight through it.',
   },
   {
     slug: 'marching',
