@@ -22,7 +22,20 @@ const NO_FRAME = { frame: null, time: null, width: 0, height: 0 };
  * `el.uniforms`, `el.ready`, its events and how it honours prefers-reduced-motion.
  */
 export class RaylabScene extends Base {
-  static observedAttributes = ['demo', 'src', 'mode', 'quality', 'paused', 'time', 'frame', 'mouse', 'spp', 'dpr'];
+  static observedAttributes = [
+    'demo',
+    'src',
+    'shadertoy',
+    'media',
+    'mode',
+    'quality',
+    'paused',
+    'time',
+    'frame',
+    'mouse',
+    'spp',
+    'dpr',
+  ];
 
   constructor() {
     super();
@@ -44,6 +57,28 @@ export class RaylabScene extends Base {
       if (!this.hasAttribute('demo') && !this.hasAttribute('src')) this.load();
     };
     this.childObserver = null;
+  }
+
+  /** A Shadertoy export: `el.shadertoy = object` (or JSON text); a string URL is the `shadertoy` attribute. */
+  get shadertoy() {
+    return this.shadertoyExport ?? this.getAttribute('shadertoy');
+  }
+  set shadertoy(value) {
+    if (typeof value === 'string' && !value.trimStart().startsWith('{')) {
+      this.setAttribute('shadertoy', value);
+      return;
+    }
+    this.shadertoyExport = value ?? null;
+    if (this.connected) this.load();
+  }
+
+  /** Images for a Shadertoy program's channels by path (`{ '/media/a/….png': url | image | canvas }`). */
+  get media() {
+    return this.mediaEntries ?? {};
+  }
+  set media(value) {
+    this.mediaEntries = value && typeof value === 'object' ? value : {};
+    if (this.connected && (this.shadertoyExport || this.hasAttribute('shadertoy'))) this.load();
   }
 
   get dpr() {
@@ -103,7 +138,7 @@ export class RaylabScene extends Base {
 
   attributeChangedCallback(name, previous, value) {
     if (!this.connected || previous === value) return;
-    if (name === 'demo' || name === 'src' || name === 'mode') this.load();
+    if (['demo', 'src', 'shadertoy', 'media', 'mode'].includes(name)) this.load();
     else if (!this.stage) return;
     else if (name === 'quality') {
       this.renewReady();

@@ -7,6 +7,9 @@ import { GLSL3 } from 'three';
 import { MAX_SCENE_SOURCE_CHARS } from '../runtime/limits.js';
 import { loadDemo } from './demoLoader.js';
 import { looksLikeShadertoy, wrapSource } from './shadertoy.js';
+import { MAX_JSON_CHARS, markupPasses, parseShadertoyJson } from './shadertoyPasses.js';
+import { imageSource } from './shadertoyProgram.js';
+import { loadInputs } from './shadertoyMedia.js';
 import { parseMode } from './attributes.js';
 
 // A source that declares its own output (`out vec4 fragColor;`); [ \t]* keeps the scan linear.
@@ -21,6 +24,8 @@ function cloneUniforms(uniforms = {}) {
 
 /** @returns {Promise<object>} what the element mounts: name, fragmentShader, uniforms, quality, shadertoy, glslVersion */
 export async function resolveScene(element) {
+  const program = await shadertoyProgram(element);
+  if (program) return programScene(element, program);
   const modeAttr = parseMode(element.getAttribute('mode'));
   if (element.hasAttribute('demo')) {
     const demo = await loadDemo(element.getAttribute('demo'));
@@ -52,11 +57,46 @@ export async function resolveScene(element) {
   return { name, fragmentShader, uniforms: {}, quality: null, shadertoy, glslVersion: ownOutput ? GLSL3 : null };
 }
 
-const overCap = (name, size) =>
-  `${name} is ${size}; a scene source may have at most ${MAX_SCENE_SOURCE_CHARS} characters`;
+/**
+ * A multipass Shadertoy program, when the element gives one: `el.shadertoy = object`, a
+ * `shadertoy="export.json"` URL, or `<script data-pass>` children. @returns {Promise<object|null>}
+ */
+async function shadertoyProgram(element) {
+  if (element.shadertoyExport) return parseShadertoyJson(element.shadertoyExport);
+  if (element.hasAttribute('shadertoy')) {
+    const name = element.getAttribute('shadertoy');
+    const response = await fetch(new URL(name, document.baseURI));
+    if (!response.ok) throw new Error(`could not load ${name}: HTTP ${response.status}`);
+    return parseShadertoyJson(await readCapped(response, name, MAX_JSON_CHARS));
+  }
+  const scripts = [...element.querySelectorAll('script[type="x-shader/x-fragment"][data-pass]')];
+  if (scripts.length === 0 || element.hasAttribute('demo') || element.hasAttribute('src')) return null;
+  return markupPasses(scripts.map((s) => ({ pass: s.dataset.pass, code: s.textContent, dataset: { ...s.dataset } })));
+}
 
-/** A response's text, read no further than the source cap (a UTF-8 character is at least a byte). */
-async function readCapped(response, name) {
+/** The scene a program mounts as: its Image pass for the Stage, its inputs loaded first. */
+async function programScene(element, program) {
+  const warn = (message) => console.warn(`raylab-scene: ${message}`);
+  for (const warning of program.warnings) warn(warning);
+  const inputs = await loadInputs(program, { media: element.media ?? {}, base: element.getAttribute('media'), warn });
+  const fragmentShader = imageSource(program);
+  return {
+    name: program.name,
+    fragmentShader,
+    uniforms: {},
+    quality: null,
+    shadertoy: true,
+    glslVersion: null,
+    program,
+    inputs,
+  };
+}
+
+const overCap = (name, size, cap = MAX_SCENE_SOURCE_CHARS) =>
+  `${name} is ${size}; a scene source may have at most ${cap} characters`;
+
+/** A response's text, read no further than `cap` characters (a UTF-8 character is at least a byte). */
+async function readCapped(response, name, cap = MAX_SCENE_SOURCE_CHARS) {
   if (!response.body) return '';
   const reader = response.body.getReader();
   const decoder = new TextDecoder();
@@ -65,9 +105,9 @@ async function readCapped(response, name) {
     const { done, value } = await reader.read();
     if (done) return text + decoder.decode();
     text += decoder.decode(value, { stream: true });
-    if (text.length > MAX_SCENE_SOURCE_CHARS) {
+    if (text.length > cap) {
       reader.cancel().catch(() => {});
-      throw new Error(overCap(name, `over ${MAX_SCENE_SOURCE_CHARS} characters`));
+      throw new Error(overCap(name, `over ${cap} characters`, cap));
     }
   }
 }

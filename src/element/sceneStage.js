@@ -4,6 +4,7 @@ import { applyStageKnobs, sceneInputs } from '../scene/quality.js';
 import { raymarchQuality } from '../../demos/raymarchQuality.js';
 import { parseDpr, parseQuality } from './attributes.js';
 import { shadertoyInputs } from './shadertoy.js';
+import { attachBuffers } from './shadertoyProgram.js';
 
 /**
  * The knob table the `quality` attribute picks from: the demo's, else (for a `src` or inline
@@ -33,5 +34,22 @@ export function createStage(element, scene, renderer) {
     onErrors: (errors) => element.showErrors(errors),
   });
   if (table) applyStageKnobs(stage, table, state);
+  if (scene.program) attachProgram(element, stage, scene);
   return stage;
+}
+
+/** A Shadertoy program's buffers drawn before the Image pass, its keyboard on the element. */
+function attachProgram(element, stage, { program, inputs }) {
+  const { prepasses, errors } = attachBuffers(stage, program, inputs);
+  const dispose = prepasses.dispose;
+  prepasses.dispose = () => {
+    dispose();
+    inputs.keyboard.detach(element);
+    inputs.dispose();
+  };
+  stage.prepasses = prepasses;
+  inputs.keyboard.attach(element);
+  inputs.keyboard.onChange = () => stage.scheduler.request('input');
+  stage.drawListeners.add(() => inputs.keyboard.frameDone());
+  if (errors.length) stage.refuse([...stage.errors, ...errors]);
 }

@@ -5,39 +5,69 @@ import { DataTexture, Vector3 } from 'three';
  * in vec2 fragCoord)` reading iResolution, iTime, iTimeDelta, iFrame, iMouse, iDate…) runs
  * unchanged. The built-in uniforms are aliased (iTime is `time`, iMouse is `mouse`, iFrame
  * is `frame`: the same values the runtime hands any scene); iResolution, iTimeDelta,
- * iFrameRate and iDate are set before each draw. iChannel0–3 are declared and bound to one
- * black 1×1 texture: shaders that sample them compile and read black (no inputs yet).
- * Alpha is ignored, as on Shadertoy.
+ * iFrameRate and iDate are set before each draw. Each iChannel is declared as its input
+ * needs (samplerCube for a cubemap) and bound to black until an input is given
+ * (shadertoyProgram.js). The Image pass's alpha is 1, as on Shadertoy; a buffer keeps its.
  */
 export const SHADERTOY_ALIASES = { iTime: 'time', iMouse: 'mouse', iFrame: 'frame' };
 export const SHADERTOY_ANIMATED = ['iTimeDelta', 'iFrameRate', 'iDate'];
 
-const HEADER = `uniform vec3 iResolution;
-uniform float iTime;
-uniform float iTimeDelta;
-uniform float iFrameRate;
-uniform int iFrame;
-uniform vec4 iMouse;
-uniform vec4 iDate;
-uniform sampler2D iChannel0;
-uniform sampler2D iChannel1;
-uniform sampler2D iChannel2;
-uniform sampler2D iChannel3;
-uniform vec3 iChannelResolution[4];
-uniform float iChannelTime[4];
-#define iSampleRate 44100.0`;
+const SAMPLERS = { cubemap: 'samplerCube', volume: 'sampler3D' };
 
-const FOOTER = `
+/** The uniforms Shadertoy declares, with each channel's sampler type from its input's kind. */
+function header(kinds = []) {
+  const channels = [0, 1, 2, 3].map((i) => `uniform ${SAMPLERS[kinds[i]] ?? 'sampler2D'} iChannel${i};`);
+  return [
+    '#define HW_PERFORMANCE 1', // desktop Shadertoy's value
+    'uniform vec3 iResolution;',
+    'uniform float iTime;',
+    'uniform float iTimeDelta;',
+    'uniform float iFrameRate;',
+    'uniform int iFrame;',
+    'uniform vec4 iMouse;',
+    'uniform vec4 iDate;',
+    ...channels,
+    'uniform vec3 iChannelResolution[4];',
+    'uniform float iChannelTime[4];',
+    '#define iSampleRate 44100.0',
+  ].join('\n');
+}
+
+/** main(): the Image pass shows rgb at alpha 1; a buffer stores all four channels. */
+const footer = (keepAlpha) => `
 void main() {
   vec4 shadertoyColor = vec4(0.0, 0.0, 0.0, 1.0);
   mainImage(shadertoyColor, gl_FragCoord.xy);
-  gl_FragColor = vec4(shadertoyColor.rgb, 1.0);
+  gl_FragColor = ${keepAlpha ? 'shadertoyColor' : 'vec4(shadertoyColor.rgb, 1.0)'};
 }`;
 
-/** A shader is taken for a Shadertoy one when it has mainImage() and no main(). */
-export function looksLikeShadertoy(source) {
-  return /\bvoid\s+mainImage\s*\(/.test(source) && !/\bvoid\s+main\s*\(\s*(void\s*)?\)/.test(source);
+/** `source` without its comments (line breaks kept), in one pass: mode detection must not read a commented-out main(). */
+export function withoutComments(source) {
+  let out = '';
+  let i = 0;
+  while (i < source.length) {
+    const two = source.slice(i, i + 2);
+    if (two === '//' || two === '/*') {
+      const end = two === '//' ? source.indexOf('\n', i) : source.indexOf('*/', i + 2);
+      const stop = end === -1 ? source.length : two === '//' ? end : end + 2;
+      out += source.slice(i, stop).replace(/[^\n]/g, '');
+      i = stop;
+    } else {
+      out += source[i];
+      i += 1;
+    }
+  }
+  return out;
 }
+
+/** A shader is taken for a Shadertoy one when it has mainImage() and no main(), comments aside. */
+export function looksLikeShadertoy(source) {
+  const code = withoutComments(source);
+  return /\bvoid\s+mainImage\s*\(/.test(code) && !/\bvoid\s+main\s*\(\s*(void\s*)?\)/.test(code);
+}
+
+/** A file name for the `// glslify-files:` header: spaces encoded, as the header splits on them. */
+const label = (name) => encodeURIComponent(name || 'inline');
 
 /**
  * Wraps an author's source so that the compiler's line numbers are the author's: a
@@ -45,11 +75,21 @@ export function looksLikeShadertoy(source) {
  * @param {string} source @param {string} name shown in errors @param {boolean} shadertoy
  */
 export function wrapSource(source, name, shadertoy) {
-  const label = name.replace(/\s+/g, '_') || 'inline';
-  const files = shadertoy ? `1=${label} 2=shadertoy-main` : `1=${label}`;
-  const head = `// glslify-files: ${files}\n${shadertoy ? HEADER + '\n' : ''}#line 1 1\n`;
-  // The wrapper's main() is file 2, so that no error lands past the end of the author's file.
-  return head + source + (shadertoy ? `\n#line 1 2${FOOTER}` : '');
+  if (shadertoy) return wrapPass({ code: source, name });
+  return `// glslify-files: 1=${label(name)}\n#line 1 1\n${source}`;
+}
+
+/**
+ * One Shadertoy pass: the header, the Common tab's code, the pass's code and main(), each
+ * counted from line 1 of its own file, so errors say `Common:5` or `Buffer B:3`.
+ * @param {{ code: string, name: string, common?: string, kinds?: string[], keepAlpha?: boolean }} pass
+ */
+export function wrapPass({ code, name, common = '', kinds = [], keepAlpha = false }) {
+  const files = common ? ['Common', name, 'shadertoy-main'] : [name, 'shadertoy-main'];
+  const names = files.map((file, i) => `${i + 1}=${label(file)}`).join(' ');
+  const parts = common ? [common, code] : [code];
+  const body = parts.map((text, i) => `#line 1 ${i + 1}\n${text}`).join('\n');
+  return `// glslify-files: ${names}\n${header(kinds)}\n${body}\n#line 1 ${files.length}${footer(keepAlpha)}`;
 }
 
 let black = null;

@@ -1,5 +1,4 @@
 import { FloatType, HalfFloatType, NearestFilter, RGBAFormat, UnsignedByteType, WebGLRenderTarget } from 'three';
-import { MAX_FLOAT_TARGET_BYTES, MAX_PIXELS } from './limits.js';
 import { CAMERA, quadMaterial, quadScene } from './quad.js';
 
 /** Samples per pixel an accumulating scene gathers when nothing asks for another count. */
@@ -69,11 +68,6 @@ export class Accumulator {
    */
   goal(frozen) {
     return this.target ?? (frozen ? this.samplesPerFrame : DEFAULT_TARGET_SAMPLES);
-  }
-
-  /** Pixels one frame may have, its three float targets within the target-memory cap. */
-  get pixelBudget() {
-    return Math.min(MAX_PIXELS, Math.floor(MAX_FLOAT_TARGET_BYTES / this.bytesPerPixel));
   }
 
   makeTarget(width, height) {

@@ -3,7 +3,7 @@ import { Accumulator } from './Accumulator.js';
 import { AdaptiveResolution } from './AdaptiveResolution.js';
 import { Builtins } from './builtins.js';
 import { FrameTimer } from './FrameTimer.js';
-import { MAX_PIXELS, bufferSizeFor } from './limits.js';
+import { bufferSizeFor, pixelBudget } from './limits.js';
 import { CanvasOutput } from './outputs.js';
 import { Pass } from './Pass.js';
 import { quadGeometry } from './quad.js';
@@ -32,6 +32,7 @@ export class Stage {
     this.framesDrawn = 0;
     this.errors = [];
     this.halted = null; // the error of a draw that threw, until something changes
+    this.prepasses = null; // drawn first each frame, owned once set: { draw, animates, bytesPerPixel, restore, dispose }
     this.drawListeners = new Set();
     this.adaptive = new AdaptiveResolution();
     this.builtins = new Builtins(options.builtins);
@@ -63,9 +64,9 @@ export class Stage {
   get resolutionScale() {
     return this.adaptive.scale;
   }
-  /** Whether the program reads time (or another per-frame uniform): it redraws while the clock runs. */
+  /** Whether the program reads time (or another per-frame uniform), or feedback passes run first: it redraws while the clock runs. */
   get animated() {
-    return this.pass.reads(this.builtins.timeNames);
+    return Boolean(this.prepasses?.animates) || this.pass.reads(this.builtins.timeNames);
   }
 
   /**
@@ -99,6 +100,7 @@ export class Stage {
   restore() {
     this.timer = this.makeTimer();
     this.accumulator?.reset();
+    this.prepasses?.restore();
     this.linked(this.pass.relink(this.renderer));
     this.invalidate();
   }
@@ -192,7 +194,8 @@ export class Stage {
   /** The frame's size in pixels: the canvas's CSS size at the capped pixel ratio and render scale, within the caps. */
   bufferSize() {
     const ratio = Math.min(window.devicePixelRatio || 1, this.maxPixelRatio) * this.resolutionScale;
-    return bufferSizeFor(this.canvas, this.renderer.getContext(), ratio, this.accumulator?.pixelBudget ?? MAX_PIXELS);
+    const floatBytes = (this.accumulator?.bytesPerPixel ?? 0) + (this.prepasses?.bytesPerPixel ?? 0);
+    return bufferSizeFor(this.canvas, this.renderer.getContext(), ratio, pixelBudget(floatBytes));
   }
 
   /** Sizes the frame to the canvas's CSS size times the capped pixel ratio, as the output fits it. */
@@ -231,10 +234,12 @@ export class Stage {
    */
   render(changed) {
     if (!this.pass.material) return;
+    const { width, height } = this.canvas;
+    this.prepasses?.draw(this.renderer, { width, height, frozen: this.clock.frozen, changed });
     if (!this.accumulator) return this.pass.draw(this.renderer, null);
     if (changed || (this.animated && !this.clock.frozen)) this.accumulator.reset();
     this.uniforms.samples.value = this.accumulator.samples;
-    this.accumulator.frame(this.canvas.width, this.canvas.height, (target) => this.pass.draw(this.renderer, target));
+    this.accumulator.frame(width, height, (target) => this.pass.draw(this.renderer, target));
   }
 
   /**
@@ -273,6 +278,7 @@ export class Stage {
     this.accumulator?.dispose();
     this.quad.dispose();
     this.pass.dispose();
+    this.prepasses?.dispose();
     this.drawListeners.clear();
     this.output.dispose();
   }

@@ -19,6 +19,9 @@ export const MAX_BUNDLE_CHARS = 512 * 1024;
 /** Modules (each require counts, as glslify-bundle gets them) in that bundle. */
 export const MAX_BUNDLE_MODULES = 512;
 
+/** Frames of feedback buffers simulated for a frozen capture (`frame=N` runs 0..N). */
+export const MAX_SIMULATED_FRAMES = 10_000;
+
 /** Pixels of one drawing buffer or render target (4096², 64 MiB as RGBA8). */
 export const MAX_PIXELS = 4096 * 4096;
 
@@ -54,6 +57,11 @@ export function fitSize(width, height, side, maxPixels = MAX_PIXELS) {
     height: Math.max(1, Math.min(side, Math.floor(height * scale))),
     clamped: true,
   };
+}
+
+/** Pixels one frame may have when each pixel also costs `floatBytes` of float render targets. */
+export function pixelBudget(floatBytes) {
+  return floatBytes > 0 ? Math.min(MAX_PIXELS, Math.floor(MAX_FLOAT_TARGET_BYTES / floatBytes)) : MAX_PIXELS;
 }
 
 const warnedSizes = new WeakMap();

@@ -10,13 +10,22 @@ const FILES_COMMENT = /^\/\/ glslify-files: (.*)$/m;
 /** An error with no place in any file (a refusal, a failure of three's or the browser's). */
 export const errorWithoutPlace = (message) => ({ message, file: null, line: null, context: [] });
 
+/** A file name from the header: a name with spaces comes percent-encoded (`Buffer%20B`). */
+function decodeName(text) {
+  try {
+    return decodeURIComponent(text);
+  } catch {
+    return text;
+  }
+}
+
 export function bundleFiles(source) {
   const files = new Map();
   const match = FILES_COMMENT.exec(source);
   if (match) {
     for (const entry of match[1].split(' ')) {
       const eq = entry.indexOf('=');
-      if (eq > 0) files.set(Number(entry.slice(0, eq)), entry.slice(eq + 1));
+      if (eq > 0) files.set(Number(entry.slice(0, eq)), decodeName(entry.slice(eq + 1)));
     }
   }
   return files;

@@ -1,0 +1,249 @@
+// Shadertoy programs from JSON (API or site export) or <script data-pass> markup, normalized to plain data.
+// Id tables, sampler rules and pass order follow the site's effect.js.
+
+export class ShadertoyFormatError extends Error {
+  constructor(message) {
+    super(message);
+    this.name = 'ShadertoyFormatError';
+  }
+}
+
+export const MAX_JSON_CHARS = 2_000_000;
+export const MAX_CODE_CHARS = 256 * 1024;
+const MAX_BUFFERS = 4;
+const LETTERS = ['A', 'B', 'C', 'D'];
+// The site's hashed ids for Buffers A..D; the API uses 257..260. A Map, so that '__proto__' matches nothing.
+const SITE_BUFFER_IDS = ['4dXGR8', 'XsXGR8', '4sXGR8', 'XdfGR8'];
+const BUFFER_IDS = new Map(LETTERS.flatMap((l, i) => [String(257 + i), SITE_BUFFER_IDS[i]].map((id) => [id, l])));
+const CUBE_A_ID = '4dX3Rr';
+const KINDS = ['buffer', 'keyboard', 'texture', 'cubemap', 'volume', 'video', 'music', 'webcam', 'mic'];
+const KIND_ALIASES = new Map([['musicstream', 'music']]);
+const NAMED_TYPES = { Image: 'image', Common: 'common', 'Cube A': 'cubemap', Sound: 'sound' };
+const FILTERS = ['nearest', 'linear', 'mipmap'];
+const WRAPS = ['clamp', 'repeat'];
+const URL_KINDS = ['texture', 'cubemap', 'video', 'volume'];
+
+const fail = (message) => {
+  throw new ShadertoyFormatError(message);
+};
+
+// The keyboard is a 256×3 R8 texture the site always samples nearest/clamp, whatever the JSON says.
+const KEYBOARD_SAMPLER = { filter: 'nearest', wrap: 'clamp', vflip: false, srgb: false };
+const keyboardChannel = () => ({ kind: 'keyboard', buffer: null, path: null, sampler: { ...KEYBOARD_SAMPLER } });
+
+/** The site's Sampler2Renderer: strict string compares, anything else is the default. */
+function readSampler(raw) {
+  const s = raw && typeof raw === 'object' ? raw : {};
+  return {
+    filter: FILTERS.includes(s.filter) ? s.filter : 'nearest',
+    wrap: s.wrap === 'clamp' ? 'clamp' : 'repeat',
+    vflip: s.vflip === 'true',
+    srgb: s.srgb === 'true',
+  };
+}
+
+function checkCode(code, label) {
+  if (typeof code !== 'string') fail(`${label} has no code string`);
+  if (code.length > MAX_CODE_CHARS) fail(`${label} code is ${code.length} characters, over ${MAX_CODE_CHARS}`);
+}
+
+function checkCounts(images, buffers) {
+  if (images === 0) fail('The shader has no image pass');
+  if (images > 1) fail(`The shader has ${images} image passes; one is allowed`);
+  if (buffers > MAX_BUFFERS) fail(`The shader has ${buffers} buffer passes; at most ${MAX_BUFFERS} are allowed`);
+}
+
+function claimLetters(letters) {
+  const seen = new Set();
+  for (const letter of letters) {
+    if (seen.has(letter)) fail(`Two buffer passes write Buffer ${letter}`);
+    seen.add(letter);
+  }
+  return seen;
+}
+
+const makePass = (letter, code, channels) => ({
+  type: letter ? 'buffer' : 'image',
+  name: letter ? `Buffer ${letter}` : 'Image',
+  buffer: letter,
+  code,
+  channels,
+});
+
+/** A buffer channel, or 'unknown' (black) with a warning when no pass writes that buffer. */
+function bufferChannel(letter, id, label, sampler, ctx) {
+  // Buffers ignore vflip on the site (GetAcceptsVFlip is false for them).
+  if (letter && ctx.letters.has(letter))
+    return { kind: 'buffer', buffer: letter, path: null, sampler: { ...sampler, vflip: false } };
+  const what = letter ? `Buffer ${letter}, which no pass writes` : `a buffer no pass writes (id ${id})`;
+  ctx.warnings.push(`${label} from ${what}: black`);
+  return { kind: 'unknown', buffer: null, path: null, sampler };
+}
+
+function unwrap(value, warnings) {
+  if (typeof value === 'string') {
+    if (value.length > MAX_JSON_CHARS) fail(`The JSON is ${value.length} characters, over ${MAX_JSON_CHARS}`);
+    try {
+      value = JSON.parse(value);
+    } catch (error) {
+      fail(`Not valid JSON: ${error.message}`);
+    }
+  }
+  if (Array.isArray(value)) {
+    if (value.length === 0) fail('The JSON array holds no shader');
+    if (value.length > 1) warnings.push(`The JSON holds ${value.length} shaders: only the first is used`);
+    value = value[0];
+  }
+  if (!value || typeof value !== 'object') fail('The JSON is not a Shadertoy shader');
+  if (value.Error !== undefined) fail(String(value.Error));
+  const shader = value.Shader ?? value;
+  if (!Array.isArray(shader?.renderpass)) fail('The shader has no renderpass array');
+  return shader;
+}
+
+function passType(pass) {
+  if (typeof pass.type === 'string') return pass.type;
+  const name = String(pass.name);
+  return /^Buffer [A-D]$/.test(name) ? 'buffer' : Object.hasOwn(NAMED_TYPES, name) ? NAMED_TYPES[name] : 'unknown';
+}
+
+const outputId = (pass) => (Array.isArray(pass.outputs) ? pass.outputs[0]?.id : undefined);
+
+// Output id first (as effect.js names buffers), then the pass name, then the position among buffers.
+function bufferLetter(pass, index) {
+  return BUFFER_IDS.get(String(outputId(pass))) ?? /^Buffer ([A-D])$/.exec(String(pass.name))?.[1] ?? LETTERS[index];
+}
+
+function jsonChannel(input, label, ctx) {
+  const raw = input.ctype ?? input.type;
+  const kind = KIND_ALIASES.get(raw) ?? raw;
+  const src = input.src ?? input.filepath;
+  const path = typeof src === 'string' ? src : null;
+  const sampler = readSampler(input.sampler);
+  const id = input.id == null ? null : String(input.id);
+  if (kind === 'buffer') {
+    const previz = /\/media\/previz\/buffer0([0-3])\.png$/.exec(path ?? '');
+    const letter = BUFFER_IDS.get(id) ?? ctx.outputs.get(id) ?? (previz ? LETTERS[previz[1]] : null);
+    return bufferChannel(letter, id, label, sampler, ctx);
+  }
+  if (kind === 'keyboard') return keyboardChannel();
+  if (kind === 'cubemap' && ctx.cubeOutputs.has(id)) {
+    ctx.warnings.push(`${label} from Cube A, which is not supported: black`);
+    return { kind, buffer: null, path: null, sampler };
+  }
+  if (KINDS.includes(kind)) return { kind, buffer: null, path, sampler };
+  ctx.warnings.push(`${label} from an input of unknown type "${raw}": black`);
+  return { kind: 'unknown', buffer: null, path, sampler };
+}
+
+function jsonChannels(pass, label, ctx) {
+  const channels = [null, null, null, null];
+  for (const input of Array.isArray(pass.inputs) ? pass.inputs : []) {
+    const index = input?.channel;
+    if (!Number.isInteger(index) || index < 0 || index > 3) {
+      ctx.warnings.push(`${label} has an input on channel ${JSON.stringify(index)}, outside 0..3: ignored`);
+      continue;
+    }
+    channels[index] = jsonChannel(input, `${label} reads channel ${index}`, ctx);
+  }
+  return channels;
+}
+
+/** A Shadertoy JSON (API `{ Shader }`, the shader object, a bare `{ renderpass }`, or an array of them) → program. */
+export function parseShadertoyJson(value) {
+  const warnings = [];
+  const shader = unwrap(value, warnings);
+  const name = typeof shader.info?.name === 'string' && shader.info.name ? shader.info.name : 'shadertoy';
+  const ctx = { warnings, outputs: new Map(), cubeOutputs: new Set([CUBE_A_ID]), letters: null };
+  const buffers = [];
+  const images = [];
+  let common = '';
+  shader.renderpass.forEach((pass, i) => {
+    if (!pass || typeof pass !== 'object') fail(`Pass ${i} is not an object`);
+    const type = passType(pass);
+    checkCode(pass.code, `Pass ${i} (${pass.name ?? type})`);
+    if (type === 'common') common += pass.code + '\n';
+    else if (type === 'buffer') buffers.push(pass);
+    else if (type === 'image') images.push(pass);
+    else if (type === 'cubemap') {
+      if (outputId(pass) != null) ctx.cubeOutputs.add(String(outputId(pass)));
+      warnings.push('Cube A pass is not supported: ignored');
+    } else if (type === 'sound') warnings.push(`Sound pass "${pass.name ?? 'Sound'}" is not supported: ignored`);
+    else warnings.push(`Pass "${pass.name ?? i}" of type "${type}" is not supported: ignored`);
+  });
+  checkCounts(images.length, buffers.length);
+  const letters = buffers.map(bufferLetter);
+  ctx.letters = claimLetters(letters);
+  for (const [i, pass] of buffers.entries())
+    if (outputId(pass) != null) ctx.outputs.set(String(outputId(pass)), letters[i]);
+  const passes = buffers.map((pass, i) =>
+    makePass(letters[i], pass.code, jsonChannels(pass, `Buffer ${letters[i]}`, ctx)),
+  );
+  passes.push(makePass(null, images[0].code, jsonChannels(images[0], 'Image', ctx)));
+  return { name, common, passes, warnings };
+}
+
+function markupSampler(dataset, i, label, warnings) {
+  const read = (attr, allowed, fallback) => {
+    const value = dataset[`${attr}${i}`];
+    if (value === undefined || allowed.includes(value)) return value ?? fallback;
+    warnings.push(`${label}: data-${attr}${i}="${value}" is not ${allowed.join('|')}: ${fallback} used`);
+    return fallback;
+  };
+  const filter = read('filter', FILTERS, 'nearest');
+  const wrap = read('wrap', WRAPS, 'repeat');
+  return { filter, wrap, vflip: read('vflip', ['true', 'false'], 'false') === 'true', srgb: false };
+}
+
+function markupChannel(value, dataset, i, label, ctx) {
+  const sampler = markupSampler(dataset, i, label, ctx.warnings);
+  const reads = `${label} reads channel ${i}`;
+  const buffer = /^buffer-([a-d])$/i.exec(value);
+  if (buffer) return bufferChannel(buffer[1].toUpperCase(), null, reads, sampler, ctx);
+  if (value === 'keyboard') return keyboardChannel();
+  const colon = value.indexOf(':');
+  const kind = value.slice(0, colon);
+  const path = value.slice(colon + 1).trim();
+  if (colon > 0 && URL_KINDS.includes(kind) && path) return { kind, buffer: null, path, sampler };
+  ctx.warnings.push(`${reads} from "${value}", which is not a known input: black`);
+  return { kind: 'unknown', buffer: null, path: null, sampler };
+}
+
+function markupChannels(dataset, label, ctx) {
+  const data = dataset && typeof dataset === 'object' ? dataset : {};
+  for (const key of Object.keys(data)) {
+    const extra = /^channel(\d+)$/.exec(key);
+    if (extra && Number(extra[1]) > 3) ctx.warnings.push(`${label}: data-channel${extra[1]} is outside 0..3: ignored`);
+  }
+  return [0, 1, 2, 3].map((i) => {
+    const value = String(data[`channel${i}`] ?? '').trim();
+    return value ? markupChannel(value, data, i, label, ctx) : null;
+  });
+}
+
+/** `<script data-pass>` records `{ pass, code, dataset }` → the same program as parseShadertoyJson. */
+export function markupPasses(scripts) {
+  if (!Array.isArray(scripts)) fail('markupPasses expects an array of scripts');
+  const warnings = [];
+  const buffers = [];
+  const images = [];
+  let common = '';
+  scripts.forEach((script, i) => {
+    const raw = script?.pass ?? (scripts.length === 1 ? 'image' : undefined);
+    if (raw === undefined) fail(`Script ${i + 1} of ${scripts.length} has no data-pass`);
+    const pass = String(raw).trim().toLowerCase();
+    const label = `Script ${i + 1} (data-pass="${raw}")`;
+    checkCode(script?.code, label);
+    if (pass === 'common') common += script.code + '\n';
+    else if (pass === 'image') images.push(script);
+    else if (/^buffer-[a-d]$/.test(pass)) buffers.push({ letter: pass.slice(-1).toUpperCase(), script });
+    else warnings.push(`${label} is not a known pass: ignored`);
+  });
+  checkCounts(images.length, buffers.length);
+  const ctx = { warnings, letters: claimLetters(buffers.map((b) => b.letter)) };
+  const passes = buffers.map(({ letter, script }) =>
+    makePass(letter, script.code, markupChannels(script.dataset, `Buffer ${letter}`, ctx)),
+  );
+  passes.push(makePass(null, images[0].code, markupChannels(images[0].dataset, 'Image', ctx)));
+  return { name: 'shadertoy', common, passes, warnings };
+}

@@ -1,0 +1,99 @@
+import { Vector3 } from 'three';
+import { BufferChain } from '../runtime/BufferChain.js';
+import { MAX_SIMULATED_FRAMES } from '../runtime/limits.js';
+import { wrapPass } from './shadertoy.js';
+
+const kinds = (pass) => pass.channels.map((c) => c?.kind ?? null);
+
+/** The Image pass's source, wrapped (what the Stage compiles). */
+export function imageSource(program) {
+  const image = program.passes.find((p) => p.type === 'image');
+  return wrapPass({ code: image.code, name: image.name, common: program.common, kinds: kinds(image) });
+}
+
+/** Which sampler uniforms of a pass read which buffer (index in the chain), and where each buffer's size goes. */
+function bufferReads(pass, order, uniforms) {
+  return pass.channels.flatMap((c, i) => {
+    if (c?.kind !== 'buffer' || !order.includes(c.buffer)) return [];
+    const resolution = uniforms.iChannelResolution.value[i];
+    return [{ uniform: `iChannel${i}`, buffer: order.indexOf(c.buffer), sampler: c.sampler, resolution }];
+  });
+}
+
+/** A buffer pass's uniforms: the Stage's built-in ones (the same objects), its own channels. */
+function passUniforms(stage) {
+  const shared = ['iResolution', 'iTime', 'iTimeDelta', 'iFrameRate', 'iFrame', 'iMouse', 'iDate', 'iChannelTime'];
+  const own = { iChannelResolution: { value: [0, 1, 2, 3].map(() => new Vector3(1, 1, 1)) } };
+  for (let i = 0; i < 4; i++) own[`iChannel${i}`] = { value: stage.uniforms[`iChannel${i}`].value };
+  return { ...Object.fromEntries(shared.map((name) => [name, stage.uniforms[name]])), ...own };
+}
+
+/** Binds a pass's channels that are not buffers (textures, keyboard, placeholders). */
+function bindInputs(pass, uniforms, inputs) {
+  pass.channels.forEach((c, i) => {
+    if (!c || c.kind === 'buffer') return;
+    const { texture, size } = inputs.texture(c, `${pass.name} iChannel${i}`);
+    uniforms[`iChannel${i}`].value = texture;
+    uniforms.iChannelResolution.value[i].set(...size);
+  });
+}
+
+/**
+ * Buffers A–D of a Shadertoy program as the Stage's prepasses: compiled, their channels and
+ * the Image pass's bound. Under a frozen clock each frame is simulated from frame 0 (cleared
+ * buffers, frames 0..N at 1/60 s steps ending at the frozen time), so a capture is the same
+ * every run. @returns {{ prepasses: object, errors: object[] }}
+ */
+export function attachBuffers(stage, program, inputs) {
+  const image = program.passes.find((p) => p.type === 'image');
+  const buffers = program.passes.filter((p) => p.type === 'buffer');
+  const order = buffers.map((b) => b.buffer);
+  const specs = buffers.map((pass) => {
+    const uniforms = passUniforms(stage);
+    bindInputs(pass, uniforms, inputs);
+    const source = wrapPass({
+      code: pass.code,
+      name: pass.name,
+      common: program.common,
+      kinds: kinds(pass),
+      keepAlpha: true,
+    });
+    return { name: pass.name, source, uniforms, reads: bufferReads(pass, order, uniforms) };
+  });
+  bindInputs(image, stage.uniforms, inputs);
+  const chain = new BufferChain(stage.renderer, { quad: stage.quad, buffers: specs });
+  const imageReads = bufferReads(image, order, stage.uniforms);
+  const prepasses = {
+    animates: buffers.length > 0,
+    bytesPerPixel: chain.bytesPerPixel,
+    draw: (renderer, frame) => {
+      chain.resize(frame.width, frame.height);
+      if (frame.frozen) simulate(chain, stage.uniforms);
+      else chain.draw();
+      chain.bind(stage.uniforms, imageReads);
+    },
+    restore: () => chain.restore(),
+    dispose: () => chain.dispose(),
+  };
+  return { prepasses, errors: chain.compile() };
+}
+
+let warned = null;
+const warnOnce = (message) => warned !== message && console.warn(`raylab-scene: ${(warned = message)}`);
+
+/** Frames 0..N of the buffers from cleared targets, N the frozen frame, the last at the frozen time. */
+function simulate(chain, uniforms) {
+  const { iFrame, iTime, iTimeDelta, iFrameRate } = uniforms;
+  const [frame, time, delta, rate] = [iFrame.value, iTime.value, iTimeDelta.value, iFrameRate.value];
+  if (frame > MAX_SIMULATED_FRAMES)
+    warnOnce(`frame=${frame}: buffers simulated for frames 0..${MAX_SIMULATED_FRAMES} only`);
+  chain.clear();
+  for (let k = 0; k <= Math.min(frame, MAX_SIMULATED_FRAMES); k++) {
+    iFrame.value = k;
+    iTime.value = time - (frame - k) / 60;
+    iTimeDelta.value = 1 / 60;
+    iFrameRate.value = 60;
+    chain.draw();
+  }
+  [iFrame.value, iTime.value, iTimeDelta.value, iFrameRate.value] = [frame, time, delta, rate];
+}

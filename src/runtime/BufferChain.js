@@ -1,0 +1,124 @@
+import {
+  ClampToEdgeWrapping,
+  FloatType,
+  HalfFloatType,
+  LinearFilter,
+  LinearMipmapLinearFilter,
+  NearestFilter,
+  RepeatWrapping,
+  RGBAFormat,
+  WebGLRenderTarget,
+} from 'three';
+import { Pass } from './Pass.js';
+
+const FILTERS = { nearest: [NearestFilter, NearestFilter], linear: [LinearFilter, LinearFilter] };
+FILTERS.mipmap = [LinearMipmapLinearFilter, LinearFilter];
+
+/**
+ * Feedback buffers: passes drawn before the output's pass each frame, each into its own pair
+ * of float targets. A pass reads another buffer's newest finished frame: this frame's when
+ * that buffer was drawn earlier in the order, the previous frame's when it is itself or comes
+ * later (Shadertoy's Buffer A–D). Targets are cleared to zero when made, resized or cleared.
+ */
+export class BufferChain {
+  /**
+   * @param {import('three').WebGLRenderer} renderer
+   * @param {{ quad: object, buffers: { name: string, source: string, uniforms: object,
+   *   reads: { uniform: string, buffer: number, sampler?: object, resolution?: object }[] }[] }} options
+   *   uniforms: each pass's own (the built-in ones can be shared with the output's pass);
+   *   reads: which sampler uniform samples which buffer, with that input's filter and wrap,
+   *   and a vec3 to hold the buffer's size
+   */
+  constructor(renderer, { quad, buffers }) {
+    this.renderer = renderer;
+    this.type = renderer.extensions.has('EXT_color_buffer_float') ? FloatType : HalfFloatType;
+    this.buffers = buffers.map((spec) => ({
+      ...spec,
+      pass: new Pass({ quad, uniforms: spec.uniforms }),
+      targets: [0, 1].map(() => this.makeTarget()),
+      done: 0, // the target holding the newest finished frame
+    }));
+    this.width = 1;
+    this.height = 1;
+  }
+
+  makeTarget() {
+    const options = { type: this.type, format: RGBAFormat, depthBuffer: false };
+    return new WebGLRenderTarget(1, 1, { ...options, minFilter: NearestFilter, magFilter: NearestFilter });
+  }
+
+  /** @returns {object[]} every buffer's compile errors (the pass keeps its last good shader) */
+  compile() {
+    return this.buffers.flatMap((b) => b.pass.compile(this.renderer, b.source) ?? []);
+  }
+
+  /** Sizes every target to the frame, clearing them when the size changes. */
+  resize(width, height) {
+    if (width === this.width && height === this.height) return;
+    [this.width, this.height] = [width, height];
+    for (const b of this.buffers) for (const target of b.targets) target.setSize(width, height);
+    this.clear();
+  }
+
+  clear() {
+    for (const b of this.buffers) {
+      for (const target of b.targets) {
+        this.renderer.setRenderTarget(target);
+        this.renderer.setClearColor(0x000000, 0);
+        this.renderer.clear(true, false, false);
+      }
+      b.done = 0;
+    }
+    this.renderer.setRenderTarget(null);
+  }
+
+  /** The newest finished frame of buffer `index`, filtered and wrapped as `sampler` says. */
+  texture(index, sampler = {}) {
+    const texture = this.buffers[index].targets[this.buffers[index].done].texture;
+    const [min, mag] = FILTERS[sampler.filter] ?? FILTERS.nearest;
+    const wrap = sampler.wrap === 'repeat' ? RepeatWrapping : ClampToEdgeWrapping;
+    if (texture.minFilter !== min || texture.magFilter !== mag || texture.wrapS !== wrap) {
+      Object.assign(texture, { minFilter: min, magFilter: mag, wrapS: wrap, wrapT: wrap, needsUpdate: true });
+      texture.generateMipmaps = min === LinearMipmapLinearFilter;
+    }
+    return texture;
+  }
+
+  /** Binds the sampler uniforms that read buffers (`reads`) to those buffers' newest frames. */
+  bind(uniforms, reads) {
+    for (const read of reads) {
+      uniforms[read.uniform].value = this.texture(read.buffer, read.sampler);
+      read.resolution?.set(this.width, this.height, 1);
+    }
+  }
+
+  /** One frame of every buffer, in order. */
+  draw() {
+    for (const b of this.buffers) {
+      if (!b.pass.material) continue;
+      this.bind(b.pass.uniforms, b.reads);
+      const next = 1 - b.done;
+      b.pass.draw(this.renderer, b.targets[next]);
+      b.done = next;
+    }
+    this.renderer.setRenderTarget(null);
+  }
+
+  /** After a lost context: every pass linked anew; the next frame resizes, and so clears, the targets. */
+  restore() {
+    for (const b of this.buffers) b.pass.relink(this.renderer);
+    this.width = 0;
+  }
+
+  /** Bytes the targets take per pixel of the frame. */
+  get bytesPerPixel() {
+    return this.buffers.length * 2 * (this.type === FloatType ? 16 : 8);
+  }
+
+  dispose() {
+    for (const b of this.buffers) {
+      b.pass.dispose();
+      for (const target of b.targets) target.dispose();
+    }
+  }
+}

@@ -1,0 +1,250 @@
+import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
+import { useBrowser } from '../../src/testing/capture.js';
+
+// Shadertoy programs with buffers in <raylab-scene>, on the element fixture page. Every
+// shader here is our own, written the way published ones are (a buffer reading itself, a
+// chain A → B → Image, a Common tab); no published shader is copied.
+const siteUrl = inject('siteUrl');
+const browser = useBrowser();
+let page;
+const warnings = [];
+
+beforeAll(async () => {
+  page = await browser().newPage();
+  page.on('console', (m) => (m.type() === 'warn' || m.type() === 'warning') && warnings.push(m.text()));
+  await page.setViewport({ width: 800, height: 600, deviceScaleFactor: 1 });
+  await page.goto(`${siteUrl}test/fixtures/element/`, { waitUntil: 'load' });
+  await page.waitForFunction(() => window.raylabElement);
+});
+
+afterAll(() => page?.close());
+
+/** Mounts one element (markup, or `el.shadertoy = json`), waits for `ready`, reads its canvas; removes it. */
+function render({ html = '', json = null, attributes = '' }) {
+  return page.evaluate(
+    async (html, json, attributes) => {
+      const holder = document.createElement('div');
+      holder.innerHTML = `<raylab-scene ${attributes} style="width:8px;height:4px">${html}</raylab-scene>`;
+      const scene = holder.firstElementChild;
+      if (json) scene.shadertoy = json;
+      document.body.append(holder);
+      const ready = JSON.parse(JSON.stringify(await scene.ready));
+      const canvas = scene.shadowRoot.querySelector('canvas');
+      const pixels = Array.from(canvas.getContext('2d').getImageData(0, 0, canvas.width, canvas.height).data);
+      holder.remove();
+      return { ready, pixels };
+    },
+    html,
+    json,
+    attributes,
+  );
+}
+
+const pass = (name, code, channels = '') =>
+  `<script type="x-shader/x-fragment" data-pass="${name}" ${channels}>${code}</script>`;
+
+describe('Shadertoy buffers', () => {
+  it('a Buffer A that adds 1 every frame reads exactly N + 1 at frame N (frames 0..N simulated)', async () => {
+    const html =
+      pass(
+        'buffer-a',
+        'void mainImage(out vec4 c, in vec2 f) { c = texelFetch(iChannel0, ivec2(f), 0) + vec4(1.0, 0.0, 0.0, 0.0); c.g = float(iFrame); }',
+        'data-channel0="buffer-a"',
+      ) +
+      pass(
+        'image',
+        'void mainImage(out vec4 c, in vec2 f) { vec4 b = texelFetch(iChannel0, ivec2(f), 0); c = vec4(b.r / 255.0, b.g / 255.0, 0.0, 1.0); }',
+        'data-channel0="buffer-a"',
+      );
+    for (const frame of [0, 9, 100]) {
+      const { ready, pixels } = await render({ html, attributes: `frame="${frame}"` });
+      expect(ready.errors).toEqual([]);
+      expect(pixels.slice(0, 4)).toEqual([frame + 1, frame, 0, 255]);
+    }
+  });
+
+  it('a chain Buffer A → Buffer B → Image with a Common tab equals its single-pass equivalent, to the pixel', async () => {
+    const common = 'vec3 wave(vec2 f) { return 0.5 + 0.5 * sin(vec3(f.x * 0.7, f.y * 1.3, f.x + f.y) + iTime); }';
+    const html =
+      pass('common', common) +
+      pass('buffer-a', 'void mainImage(out vec4 c, in vec2 f) { c = vec4(wave(f), 1.0); }') +
+      pass(
+        'buffer-b',
+        'void mainImage(out vec4 c, in vec2 f) { c = texelFetch(iChannel0, ivec2(f), 0).bgra * 0.8; }',
+        'data-channel0="buffer-a"',
+      ) +
+      pass(
+        'image',
+        'void mainImage(out vec4 c, in vec2 f) { c = vec4(sqrt(texelFetch(iChannel1, ivec2(f), 0).rgb), 1.0); }',
+        'data-channel1="buffer-b"',
+      );
+    const single = pass(
+      'image',
+      `${common}\nvoid mainImage(out vec4 c, in vec2 f) { c = vec4(sqrt((vec4(wave(f), 1.0).bgra * 0.8).rgb), 1.0); }`,
+    );
+    const multi = await render({ html, attributes: 'time="1.25"' });
+    const one = await render({ html: single, attributes: 'time="1.25"' });
+    expect(multi.ready.errors).toEqual([]);
+    expect(multi.pixels).toEqual(one.pixels);
+    expect(new Set(multi.pixels).size).toBeGreaterThan(8); // not a flat colour
+  });
+
+  it('an error in Common or in Buffer B names that tab and its line', async () => {
+    const image = pass('image', 'void mainImage(out vec4 c, in vec2 f) { c = vec4(1.0); }');
+    const inCommon = await render({
+      html: pass('common', 'float ok() { return 1.0; }\nfloat bad() { return nope; }') + image,
+    });
+    expect(inCommon.ready.errors[0]).toMatchObject({ file: 'Common', line: 2 });
+    const buffer = pass(
+      'buffer-b',
+      'void mainImage(out vec4 c, in vec2 f) {\n  c = vec4(1.0);\n  c.x = undefinedName;\n}',
+    );
+    const inBuffer = await render({ html: buffer + image });
+    expect(inBuffer.ready.errors[0]).toMatchObject({ file: 'Buffer B', line: 3 });
+  });
+});
+
+describe('Shadertoy export JSON', () => {
+  const exportOf = (renderpass) => ({ Shader: { ver: '0.1', info: { name: 'ours' }, renderpass } });
+  const sampler = { filter: 'nearest', wrap: 'clamp', vflip: 'false', srgb: 'false', internal: 'byte' };
+
+  it('runs a buffer that reads itself, linked by the buffer ids of the API format', async () => {
+    const json = exportOf([
+      {
+        type: 'image',
+        name: 'Image',
+        code: 'void mainImage(out vec4 c, in vec2 f) { c = vec4(texelFetch(iChannel2, ivec2(f), 0).r / 255.0, 0.0, 0.0, 1.0); }',
+        inputs: [{ id: 257, channel: 2, ctype: 'buffer', src: '/media/previz/buffer00.png', sampler }],
+        outputs: [{ id: 37, channel: 0 }],
+      },
+      {
+        type: 'buffer',
+        name: 'Buffer A',
+        code: 'void mainImage(out vec4 c, in vec2 f) { c = texelFetch(iChannel0, ivec2(f), 0) + vec4(2.0); }',
+        inputs: [{ id: 257, channel: 0, ctype: 'buffer', src: '/media/previz/buffer00.png', sampler }],
+        outputs: [{ id: 257, channel: 0 }],
+      },
+    ]);
+    const { ready, pixels } = await render({ json, attributes: 'frame="4"' });
+    expect(ready.errors).toEqual([]);
+    expect(pixels[0]).toBe(10);
+  });
+
+  it('declares a cubemap channel as samplerCube, and a missing texture warns with channel and path', async () => {
+    warnings.length = 0;
+    const json = exportOf([
+      {
+        type: 'image',
+        name: 'Image',
+        code: 'void mainImage(out vec4 c, in vec2 f) { c = texture(iChannel0, vec3(1.0, 0.0, 0.0)) + texture(iChannel1, f / 8.0); }',
+        inputs: [
+          { id: 22, channel: 0, ctype: 'cubemap', src: '/media/a/no-such-cube.png', sampler },
+          { id: 16, channel: 1, ctype: 'texture', src: '/media/a/no-such-texture.png', sampler },
+        ],
+        outputs: [{ id: 37, channel: 0 }],
+      },
+    ]);
+    const { ready, pixels } = await render({ json, attributes: 'time="0"' });
+    expect(ready.errors).toEqual([]);
+    expect(warnings.some((w) => w.includes('Image iChannel1') && w.includes('/media/a/no-such-texture.png'))).toBe(
+      true,
+    );
+    expect(pixels.slice(0, 3)).not.toEqual([0, 0, 0]); // the placeholder shows, never silent black
+  });
+});
+
+describe('Shadertoy details', () => {
+  it('defines HW_PERFORMANCE as desktop Shadertoy does, and a commented-out main() leaves it in Shadertoy mode', async () => {
+    const code =
+      '// void main() { }\n#if HW_PERFORMANCE == 1\nvoid mainImage(out vec4 c, in vec2 f) { c = vec4(0.0, 1.0, 0.0, 1.0); }\n#endif';
+    const { ready, pixels } = await render({
+      html: `<script type="x-shader/x-fragment">${code}</script>`,
+      attributes: 'time="0"',
+    });
+    expect(ready.errors).toEqual([]);
+    expect(pixels.slice(0, 4)).toEqual([0, 255, 0, 255]);
+  });
+
+  it('the keyboard texture holds a key down, pressed this frame and toggled, in its three rows as Shadertoy does', async () => {
+    const code =
+      'void mainImage(out vec4 c, in vec2 f) { c = vec4(texelFetch(iChannel0, ivec2(65, 0), 0).x, ' +
+      'texelFetch(iChannel0, ivec2(65, 1), 0).x, texelFetch(iChannel0, ivec2(65, 2), 0).x, 1.0); }';
+    await page.evaluate(
+      async (html) => {
+        const holder = document.createElement('div');
+        holder.id = 'keys';
+        holder.innerHTML = `<raylab-scene style="width:8px;height:4px">${html}</raylab-scene>`;
+        document.body.append(holder);
+        await holder.firstElementChild.ready;
+      },
+      pass('image', code, 'data-channel0="keyboard"'),
+    );
+    // One frame after `act`; `redraw` asks for a frame that is not an input.
+    const after = async (act) => {
+      const frames = await page.evaluate(() => document.querySelector('#keys raylab-scene').stats().frames);
+      await act();
+      await page.waitForFunction((n) => document.querySelector('#keys raylab-scene').stats().frames > n, {}, frames);
+      return page.evaluate(() => {
+        const canvas = document.querySelector('#keys raylab-scene').shadowRoot.querySelector('canvas');
+        return Array.from(canvas.getContext('2d').getImageData(0, 0, 1, 1).data.slice(0, 3));
+      });
+    };
+    const redraw = () => page.evaluate(() => document.querySelector('#keys raylab-scene').stage.invalidate());
+    await page.focus('#keys raylab-scene');
+    expect(await after(() => page.keyboard.down('KeyA'))).toEqual([255, 255, 255]);
+    expect(await after(redraw)).toEqual([255, 0, 255]); // pressed only in the frame after the press
+    expect(await after(() => page.keyboard.up('KeyA'))).toEqual([0, 0, 255]);
+    await page.keyboard.down('KeyA');
+    await page.keyboard.up('KeyA');
+    expect(await after(redraw)).toEqual([0, 0, 0]); // toggled back
+    await page.evaluate(() => document.querySelector('#keys').remove());
+  });
+
+  it('a multipass element survives a lost context: its buffers are linked and cleared again, and it draws the same', async () => {
+    const html =
+      pass(
+        'buffer-a',
+        'void mainImage(out vec4 c, in vec2 f) { c = texelFetch(iChannel0, ivec2(f), 0) + vec4(3.0); }',
+        'data-channel0="buffer-a"',
+      ) +
+      pass(
+        'image',
+        'void mainImage(out vec4 c, in vec2 f) { c = vec4(texelFetch(iChannel0, ivec2(f), 0).rgb / 255.0, 1.0); }',
+        'data-channel0="buffer-a"',
+      );
+    const read = () =>
+      page.evaluate(() => {
+        const canvas = document.querySelector('#lost raylab-scene').shadowRoot.querySelector('canvas');
+        return Array.from(canvas.getContext('2d').getImageData(0, 0, 1, 1).data);
+      });
+    await page.evaluate(async (html) => {
+      const holder = Object.assign(document.createElement('div'), { id: 'lost' });
+      holder.innerHTML = `<raylab-scene frame="5" style="width:8px;height:4px">${html}</raylab-scene>`;
+      document.body.append(holder);
+      await holder.firstElementChild.ready;
+    }, html);
+    expect(await read()).toEqual([18, 18, 18, 255]);
+    await page.evaluate(async () => {
+      const scene = document.querySelector('#lost raylab-scene');
+      window.__lose = window.raylabElement.currentContext().renderer.getContext().getExtension('WEBGL_lose_context');
+      const lost = new Promise((r) => scene.addEventListener('contextlost', r, { once: true }));
+      window.__lose.loseContext();
+      await lost;
+      scene.shadowRoot.querySelector('canvas').getContext('2d').clearRect(0, 0, 8, 4);
+    });
+    const errors = await page.evaluate(async () => {
+      const scene = document.querySelector('#lost raylab-scene');
+      const frames = scene.stats().frames;
+      const restored = new Promise((r) => scene.addEventListener('contextrestored', r, { once: true }));
+      window.__lose.restoreContext();
+      await restored;
+      const start = performance.now();
+      while (scene.stats().frames === frames && performance.now() - start < 5000)
+        await new Promise((r) => requestAnimationFrame(r));
+      return { errors: scene.errors, drew: scene.stats().frames > frames };
+    });
+    expect(errors).toEqual({ errors: [], drew: true });
+    expect(await read()).toEqual([18, 18, 18, 255]);
+    await page.evaluate(() => document.querySelector('#lost').remove());
+  });
+});
