@@ -3,7 +3,7 @@ import { errorWithoutPlace, formatShaderError } from '../runtime/shaderErrors.js
 import { rebuildScene } from '../scene/quality.js';
 import { createStage, qualityState } from './sceneStage.js';
 import { sharedContext } from './SharedContext.js';
-import { resolveScene } from './sceneSource.js';
+import { defineSourceProperties, resolveScene } from './sceneSource.js';
 import { attachParts, showStatus } from './parts.js';
 import { CustomUniforms } from './customUniforms.js';
 import { adoptEarlyProperties, mirrorAttributes, parseCapture, parseDpr } from './attributes.js';
@@ -57,28 +57,6 @@ export class RaylabScene extends Base {
       if (!this.hasAttribute('demo') && !this.hasAttribute('src')) this.load();
     };
     this.childObserver = null;
-  }
-
-  /** A Shadertoy export: `el.shadertoy = object` (or JSON text); a string URL is the `shadertoy` attribute. */
-  get shadertoy() {
-    return this.shadertoyExport ?? this.getAttribute('shadertoy');
-  }
-  set shadertoy(value) {
-    if (typeof value === 'string' && !value.trimStart().startsWith('{')) {
-      this.setAttribute('shadertoy', value);
-      return;
-    }
-    this.shadertoyExport = value ?? null;
-    if (this.connected) this.load();
-  }
-
-  /** Images for a Shadertoy program's channels by path (`{ '/media/a/….png': url | image | canvas }`). */
-  get media() {
-    return this.mediaEntries ?? {};
-  }
-  set media(value) {
-    this.mediaEntries = value && typeof value === 'object' ? value : {};
-    if (this.connected && (this.shadertoyExport || this.hasAttribute('shadertoy'))) this.load();
   }
 
   get dpr() {
@@ -315,3 +293,4 @@ mirrorAttributes(RaylabScene.prototype, {
   text: ['demo', 'src', 'mode', 'quality', 'mouse'],
   numbers: ['time', 'frame', 'spp', 'dpr'],
 });
+defineSourceProperties(RaylabScene.prototype);

@@ -111,3 +111,34 @@ async function readCapped(response, name, cap = MAX_SCENE_SOURCE_CHARS) {
     }
   }
 }
+
+/**
+ * The element's source properties beside its attributes: `el.shadertoy = object` (or JSON
+ * text; a string URL is the `shadertoy` attribute) and `el.media`, images for a Shadertoy
+ * program's channels by path (`{ '/media/a/….png': url | image | canvas }`).
+ */
+export function defineSourceProperties(proto) {
+  Object.defineProperty(proto, 'shadertoy', {
+    configurable: true,
+    get() {
+      return this.shadertoyExport ?? this.getAttribute('shadertoy');
+    },
+    set(value) {
+      if (typeof value === 'string' && !value.trimStart().startsWith('{')) this.setAttribute('shadertoy', value);
+      else {
+        this.shadertoyExport = value ?? null;
+        if (this.connected) this.load();
+      }
+    },
+  });
+  Object.defineProperty(proto, 'media', {
+    configurable: true,
+    get() {
+      return this.mediaEntries ?? {};
+    },
+    set(value) {
+      this.mediaEntries = value && typeof value === 'object' ? value : {};
+      if (this.connected && (this.shadertoyExport || this.hasAttribute('shadertoy'))) this.load();
+    },
+  });
+}
