@@ -351,54 +351,62 @@ void main() { gl_FragColor = vec4(1.0); }
 
   it('leaves no GL objects, listeners or observers behind after 100 add/remove cycles', async () => {
     const { page, log } = await openFixture();
-    const counts = await page.evaluate(async (shadertoy) => {
-      const measure = () => {
-        const context = window.raylabElement.currentContext();
-        const info = context.renderer.info;
-        return {
-          programs: info.programs.length,
-          geometries: info.memory.geometries,
-          textures: info.memory.textures,
-          views: context.views.size,
-          listeners: window.__probe.listeners(context.canvas),
-          observers: window.__probe.observers(),
-          looping: context.raf !== 0,
+    const counts = await page.evaluate(
+      async (shadertoy, multipass) => {
+        const measure = () => {
+          const context = window.raylabElement.currentContext();
+          const info = context.renderer.info;
+          return {
+            programs: info.programs.length,
+            geometries: info.memory.geometries,
+            textures: info.memory.textures,
+            views: context.views.size,
+            listeners: window.__probe.listeners(context.canvas),
+            observers: window.__probe.observers(),
+            looping: context.raf !== 0,
+          };
         };
-      };
-      const settle = () => new Promise((r) => setTimeout(r, 0));
-      const other = document.createElement('div');
-      document.body.append(other);
-      // Four ways to come and go: after the first frame; while still loading; moved to
-      // another parent first; and removed by its own `error` handler while compiling.
-      const cycle = async (i) => {
-        const scene = document.createElement('raylab-scene');
-        const kind = i % 4;
-        if (kind === 3) {
-          scene.innerHTML = '<script type="x-shader/x-fragment">void main() { broken }</script>';
-          scene.addEventListener('error', () => scene.remove(), { once: true });
-        } else if (i % 8 < 4) scene.setAttribute('demo', 'sphere');
-        else scene.innerHTML = `<script type="x-shader/x-fragment">${shadertoy}</script>`;
-        document.body.append(scene);
-        if (kind === 1) {
-          scene.remove(); // before its demo module or first frame
-        } else if (kind === 2) {
-          await scene.ready;
-          other.append(scene); // a move: disconnected and connected again
+        const settle = () => new Promise((r) => setTimeout(r, 0));
+        const other = document.createElement('div');
+        document.body.append(other);
+        // Four ways to come and go: after the first frame; while still loading; moved to
+        // another parent first; and removed by its own `error` handler while compiling.
+        const cycle = async (i) => {
+          const scene = document.createElement('raylab-scene');
+          const kind = i % 4;
+          if (kind === 3) {
+            scene.innerHTML = '<script type="x-shader/x-fragment">void main() { broken }</script>';
+            scene.addEventListener('error', () => scene.remove(), { once: true });
+          } else if (i % 12 < 4) scene.setAttribute('demo', 'sphere');
+          else if (i % 12 < 8) scene.innerHTML = `<script type="x-shader/x-fragment">${shadertoy}</script>`;
+          else scene.innerHTML = multipass; // buffers, their float targets, a keyboard texture
+          document.body.append(scene);
+          if (kind === 1) {
+            scene.remove(); // before its demo module or first frame
+          } else if (kind === 2) {
+            await scene.ready;
+            other.append(scene); // a move: disconnected and connected again
+            await settle();
+            scene.remove();
+          } else if (kind === 0) {
+            await scene.ready;
+            scene.remove();
+          }
+          const { frame } = await scene.ready;
           await settle();
-          scene.remove();
-        } else if (kind === 0) {
-          await scene.ready;
-          scene.remove();
-        }
-        const { frame } = await scene.ready;
-        await settle();
-        return frame;
-      };
-      for (let i = 0; i < 4; i++) await cycle(i);
-      const baseline = measure();
-      for (let i = 0; i < 100; i++) await cycle(i);
-      return { baseline, after: measure(), byType: window.__probe.observersByType() };
-    }, 'void mainImage(out vec4 c, in vec2 p) { c = vec4(p / iResolution.xy, sin(iTime), 1.0); }');
+          return frame;
+        };
+        for (let i = 0; i < 12; i++) await cycle(i); // each kind once before the baseline
+        const baseline = measure();
+        for (let i = 0; i < 100; i++) await cycle(i);
+        return { baseline, after: measure(), byType: window.__probe.observersByType() };
+      },
+      'void mainImage(out vec4 c, in vec2 p) { c = vec4(p / iResolution.xy, sin(iTime), 1.0); }',
+      '<script type="x-shader/x-fragment" data-pass="buffer-a" data-channel0="buffer-a" data-channel1="keyboard">' +
+        'void mainImage(out vec4 c, in vec2 f) { c = texelFetch(iChannel0, ivec2(f), 0) * 0.9 + texelFetch(iChannel1, ivec2(32, 0), 0); }</script>' +
+        '<script type="x-shader/x-fragment" data-pass="image" data-channel0="buffer-a">' +
+        'void mainImage(out vec4 c, in vec2 f) { c = texelFetch(iChannel0, ivec2(f), 0); }</script>',
+    );
     console.log(
       `100 add/remove cycles: ${JSON.stringify(counts.after)}, observers by type ${JSON.stringify(counts.byType)}`,
     );
