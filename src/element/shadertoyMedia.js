@@ -10,6 +10,7 @@ import {
   RepeatWrapping,
   RGBAFormat,
   CubeTextureLoader,
+  Texture,
   TextureLoader,
 } from 'three';
 
@@ -132,7 +133,7 @@ export async function loadInputs(program, { media, base, warn }) {
   const textures = [keyboard.texture];
   const load = async (path) => {
     const source = resolvePath(path, { media, base });
-    if (typeof source !== 'string') return Object.assign(new DataTexture(), { image: source, needsUpdate: true });
+    if (typeof source !== 'string') return new Texture(source); // an image, canvas or bitmap given in el.media
     return new TextureLoader().loadAsync(source);
   };
   const wanted = program.passes.flatMap((p) => p.channels).filter((c) => LOADED_KINDS.includes(c?.kind) && c.path);

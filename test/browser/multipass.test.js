@@ -247,4 +247,51 @@ describe('Shadertoy details', () => {
     expect(await read()).toEqual([18, 18, 18, 255]);
     await page.evaluate(() => document.querySelector('#lost').remove());
   });
+
+  it('samples a texture from el.media with each sampler setting as a float64 expectation says', async () => {
+    // A 4×2 texture, red channel only; its first image row is the top one.
+    const rows = [
+      [0, 100, 200, 250],
+      [50, 150, 30, 90],
+    ];
+    const cases = [
+      // [uv, filter, wrap, vflip, expected red (0..255)], each computed here in float64:
+      [[1.5 / 4, 0.5 / 2], 'nearest', 'clamp', 'false', rows[0][1]],
+      [[1.5 / 4, 0.5 / 2], 'nearest', 'clamp', 'true', rows[1][1]], // vflip: the bottom image row comes first
+      [[1.75 / 4, 0.5 / 2], 'linear', 'clamp', 'false', rows[0][1] * 0.75 + rows[0][2] * 0.25],
+      [[1 + 0.5 / 4, 0.5 / 2], 'nearest', 'repeat', 'false', rows[0][0]],
+      [[1 + 0.5 / 4, 0.5 / 2], 'nearest', 'clamp', 'false', rows[0][3]],
+      [[0.25, 0.5], 'mipmap', 'clamp', 'false', (rows[0][0] + rows[0][1] + rows[1][0] + rows[1][1]) / 4], // level 1
+    ];
+    const got = await page.evaluate(
+      async (rows, cases) => {
+        const canvas = Object.assign(document.createElement('canvas'), { width: 4, height: 2 });
+        const image = new ImageData(4, 2);
+        rows.flat().forEach((v, i) => image.data.set([v, 0, 0, 255], i * 4));
+        canvas.getContext('2d').putImageData(image, 0, 0);
+        const out = [];
+        for (const [[u, v], filter, wrap, vflip] of cases) {
+          const lod = filter === 'mipmap' ? 'textureLod(iChannel0, uv, 1.0)' : 'texture(iChannel0, uv)';
+          const code = `void mainImage(out vec4 c, in vec2 f) { vec2 uv = vec2(${u}, ${v}); c = vec4(${lod}.r, 0.0, 0.0, 1.0); }`;
+          const attrs = `data-channel0="texture:tex.png" data-filter0="${filter}" data-wrap0="${wrap}" data-vflip0="${vflip}"`;
+          const holder = document.createElement('div');
+          holder.innerHTML = `<raylab-scene time="0" style="width:4px;height:4px"><script type="x-shader/x-fragment" data-pass="image" ${attrs}>${code}</script></raylab-scene>`;
+          const scene = holder.firstElementChild;
+          scene.media = { 'tex.png': canvas };
+          document.body.append(holder);
+          const { errors } = await scene.ready;
+          const pixel = scene.shadowRoot.querySelector('canvas').getContext('2d').getImageData(0, 0, 1, 1).data[0];
+          out.push({ pixel, errors: errors.length });
+          holder.remove();
+        }
+        return out;
+      },
+      rows,
+      cases,
+    );
+    got.forEach(({ pixel, errors }, i) => {
+      expect(errors, `case ${i}`).toBe(0);
+      expect(Math.abs(pixel - cases[i][4]), `case ${i}: ${pixel} against ${cases[i][4]}`).toBeLessThanOrEqual(1);
+    });
+  });
 });
