@@ -5,12 +5,16 @@ import { errorWithoutPlace } from '../runtime/shaderErrors.js';
  * The Embed page (demos/embed/): loads the element module the page tells visitors to copy
  * (the built dist/element/raylab-element.js; the dev server builds it on request), shows
  * each example's markup as the snippet beside it, and honours the capture contract:
- * ?t=SECONDS freezes every scene; window.raylab.ready resolves once all have drawn.
+ * ?t=SECONDS freezes every scene (and ?frame=N its frame: a buffer's frames 0..N are run);
+ * window.raylab.ready resolves once all have drawn.
  */
 export function runEmbedPage() {
   const params = parseCaptureParams(location.search);
   const scenes = [...document.querySelectorAll('raylab-scene')];
-  if (params.t !== null) for (const scene of scenes) scene.setAttribute('time', String(params.t));
+  for (const scene of scenes) {
+    if (params.t !== null) scene.setAttribute('time', String(params.t));
+    if (params.frame !== null) scene.setAttribute('frame', String(params.frame));
+  }
   for (const example of document.querySelectorAll('.example')) {
     const code = document.createElement('code');
     code.textContent = snippet(example.querySelector('.live'));
@@ -41,7 +45,7 @@ export function runEmbedPage() {
 
 /** An example's markup as a reader copies it: indentation removed, the page's own attributes dropped. */
 function snippet(live) {
-  const html = live.innerHTML.replace(/ time="[^"]*"/g, '');
+  const html = live.innerHTML.replace(/ (time|frame)="[^"]*"/g, '');
   const lines = html
     .replace(/^\s*\n/, '')
     .replace(/\s+$/, '')

@@ -11,7 +11,7 @@ const browser = useBrowser();
 describe('the Embed page', () => {
   it('renders its examples with the built module, matches its golden and logs no error', async () => {
     const shot = await captureEmbedPage(browser(), siteUrl);
-    expect(shot.ready).toEqual({ scenes: 3, errors: [] });
+    expect(shot.ready).toEqual({ scenes: 5, errors: [] });
     expect(shot.problems).toEqual([]);
     expect(shot.loaded.some((p) => p.endsWith('/element/raylab-element.js'))).toBe(true);
 
@@ -19,6 +19,8 @@ describe('the Embed page', () => {
     expect(shot.snippets[0]).toBe('<raylab-scene demo="csg" quality="high"></raylab-scene>');
     expect(shot.snippets[1]).toMatch(/^<raylab-scene>\n {2}<script type="x-shader\/x-fragment">[\s\S]*void mainImage/);
     expect(shot.snippets[2]).toMatch(/src="rings.glsl"[\s\S]*uniforms\.tint = \[0\.3, 0\.7, 1\.0\]/);
+    expect(shot.snippets[3]).toMatch(/^<raylab-scene>\n {2}<script type="x-shader\/x-fragment" data-pass="buffer-a"/);
+    expect(shot.snippets[4]).toBe('<raylab-scene shadertoy="ripples.json"></raylab-scene>');
 
     expect(lumaSpread(shot.png)).toBeGreaterThan(4);
     const result = compareWithGolden('embed', shot.png);
