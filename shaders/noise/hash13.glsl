@@ -11,7 +11,8 @@ source: Jarzynski and Olano, "Hash Functions for GPU Rendering", JCGT 9(3), 2020
 float hash13(vec3 p) {
   uvec3 bits = floatBitsToUint(p);
   // -0.0 and +0.0 are the same point.
-  bits = uvec3(bits.x == 0x80000000u ? 0u : bits.x, bits.y == 0x80000000u ? 0u : bits.y, bits.z == 0x80000000u ? 0u : bits.z);
+  bits = uvec3(bits.x == 0x80000000u ? 0u : bits.x, bits.y == 0x80000000u ? 0u : bits.y,
+               bits.z == 0x80000000u ? 0u : bits.z);
   return float(pcg3d(bits).x >> 8u) * (1.0 / 16777216.0);
 }
 

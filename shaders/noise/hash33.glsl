@@ -10,7 +10,8 @@ source: Jarzynski and Olano, "Hash Functions for GPU Rendering", JCGT 9(3), 2020
 
 vec3 hash33(vec3 p) {
   uvec3 bits = floatBitsToUint(p);
-  bits = uvec3(bits.x == 0x80000000u ? 0u : bits.x, bits.y == 0x80000000u ? 0u : bits.y, bits.z == 0x80000000u ? 0u : bits.z);
+  bits = uvec3(bits.x == 0x80000000u ? 0u : bits.x, bits.y == 0x80000000u ? 0u : bits.y,
+               bits.z == 0x80000000u ? 0u : bits.z);
   return vec3(pcg3d(bits) >> 8u) * (1.0 / 16777216.0);
 }
 

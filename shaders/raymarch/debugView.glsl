@@ -53,7 +53,8 @@ vec3 debugView(vec3 colour, vec4 hit, vec3 normal, vec2 fragCoord, vec2 resoluti
   return hit.z > 0.5 ? 0.5 + 0.5 * normal : vec3(0.0);
 #elif RAYMARCH_VIEW == 4
   // Logarithmic, so near and far both get grey levels: white at t = 0, black at the maximum.
-  return hit.z > 0.5 ? vec3(1.0 - clamp(log(1.0 + hit.x) / log(1.0 + float(RAYMARCH_VIEW_MAX_DEPTH)), 0.0, 1.0)) : vec3(0.0);
+  return hit.z > 0.5 ? vec3(1.0 - clamp(log(1.0 + hit.x) / log(1.0 + float(RAYMARCH_VIEW_MAX_DEPTH)), 0.0, 1.0))
+                     : vec3(0.0);
 #elif RAYMARCH_VIEW == 5
   return vec3(hit.y, hit.z, hit.z > 0.5 ? hit.x : -1.0);
 #else

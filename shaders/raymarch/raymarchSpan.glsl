@@ -89,7 +89,8 @@ vec4 raymarchSpan(vec3 ro, vec3 rd, float tmin, float tmax) {
     // Over-relaxation failed: this sphere and the last leave a gap wider than the threshold.
     bool failed = relaxed && radius + previousRadius + threshold < stepLength;
     // Bridge to the kept failed sample once this sphere reaches its sphere (both outside every shape).
-    bool bridged = !failed && d >= threshold && pendingD > 0.0 && pendingT > t && d + pendingD + threshold >= pendingT - t;
+    bool bridged = !failed && d >= threshold && pendingD > 0.0 && pendingT > t
+                   && d + pendingD + threshold >= pendingT - t;
     previousRadius = bridged ? radius : previousRadius;
     previousD = bridged ? d : previousD;
     stepLength = bridged ? pendingT - t : stepLength;
