@@ -16,8 +16,14 @@ function bufferReads(pass, order, uniforms) {
   return pass.channels.flatMap((c, i) => {
     if (c?.kind !== 'buffer' || !order.includes(c.buffer)) return [];
     const resolution = uniforms.iChannelResolution.value[i];
-    return [{ uniform: `iChannel${i}`, buffer: order.indexOf(c.buffer), sampler: c.sampler, resolution }];
+    return [{ uniform: `iChannel${i}`, buffer: order.indexOf(c.buffer), resolution }];
   });
+}
+
+/** How a buffer is sampled: as its first reader's input asks (Shadertoy applies one sampler per buffer too). */
+function readerSampler(program, letter) {
+  const channels = program.passes.flatMap((p) => p.channels);
+  return channels.find((c) => c?.kind === 'buffer' && c.buffer === letter)?.sampler ?? {};
 }
 
 /** A buffer pass's uniforms: the Stage's built-in ones (the same objects), its own channels. */
@@ -58,7 +64,13 @@ export function attachBuffers(stage, program, inputs) {
       kinds: kinds(pass),
       keepAlpha: true,
     });
-    return { name: pass.name, source, uniforms, reads: bufferReads(pass, order, uniforms) };
+    return {
+      name: pass.name,
+      source,
+      uniforms,
+      sampler: readerSampler(program, pass.buffer),
+      reads: bufferReads(pass, order, uniforms),
+    };
   });
   bindInputs(image, stage.uniforms, inputs);
   const chain = new BufferChain(stage.renderer, { quad: stage.quad, buffers: specs });

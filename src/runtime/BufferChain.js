@@ -23,11 +23,12 @@ FILTERS.mipmap = [LinearMipmapLinearFilter, LinearFilter];
 export class BufferChain {
   /**
    * @param {import('three').WebGLRenderer} renderer
-   * @param {{ quad: object, buffers: { name: string, source: string, uniforms: object,
-   *   reads: { uniform: string, buffer: number, sampler?: object, resolution?: object }[] }[] }} options
+   * @param {{ quad: object, buffers: { name: string, source: string, uniforms: object, sampler?: object,
+   *   reads: { uniform: string, buffer: number, resolution?: object }[] }[] }} options
    *   uniforms: each pass's own (the built-in ones can be shared with the output's pass);
-   *   reads: which sampler uniform samples which buffer, with that input's filter and wrap,
-   *   and a vec3 to hold the buffer's size
+   *   sampler: the filter and wrap its readers sample it with (three sets a render target's
+   *   sampling once, when it is made); reads: which sampler uniform samples which buffer, and
+   *   a vec3 to hold the buffer's size
    */
   constructor(renderer, { quad, buffers }) {
     this.renderer = renderer;
@@ -35,16 +36,19 @@ export class BufferChain {
     this.buffers = buffers.map((spec) => ({
       ...spec,
       pass: new Pass({ quad, uniforms: spec.uniforms }),
-      targets: [0, 1].map(() => this.makeTarget()),
+      targets: [0, 1].map(() => this.makeTarget(spec.sampler)),
       done: 0, // the target holding the newest finished frame
     }));
     this.width = 1;
     this.height = 1;
   }
 
-  makeTarget() {
-    const options = { type: this.type, format: RGBAFormat, depthBuffer: false };
-    return new WebGLRenderTarget(1, 1, { ...options, minFilter: NearestFilter, magFilter: NearestFilter });
+  makeTarget(sampler = {}) {
+    const [minFilter, magFilter] = FILTERS[sampler.filter] ?? FILTERS.nearest;
+    const wrap = sampler.wrap === 'repeat' ? RepeatWrapping : ClampToEdgeWrapping;
+    const generateMipmaps = minFilter === LinearMipmapLinearFilter; // made after each draw
+    const options = { type: this.type, format: RGBAFormat, depthBuffer: false, generateMipmaps };
+    return new WebGLRenderTarget(1, 1, { ...options, minFilter, magFilter, wrapS: wrap, wrapT: wrap });
   }
 
   /** @returns {object[]} every buffer's compile errors (the pass keeps its last good shader) */
@@ -72,22 +76,16 @@ export class BufferChain {
     this.renderer.setRenderTarget(null);
   }
 
-  /** The newest finished frame of buffer `index`, filtered and wrapped as `sampler` says. */
-  texture(index, sampler = {}) {
-    const texture = this.buffers[index].targets[this.buffers[index].done].texture;
-    const [min, mag] = FILTERS[sampler.filter] ?? FILTERS.nearest;
-    const wrap = sampler.wrap === 'repeat' ? RepeatWrapping : ClampToEdgeWrapping;
-    if (texture.minFilter !== min || texture.magFilter !== mag || texture.wrapS !== wrap) {
-      Object.assign(texture, { minFilter: min, magFilter: mag, wrapS: wrap, wrapT: wrap, needsUpdate: true });
-      texture.generateMipmaps = min === LinearMipmapLinearFilter;
-    }
-    return texture;
+  /** The newest finished frame of buffer `index`. */
+  texture(index) {
+    const b = this.buffers[index];
+    return b.targets[b.done].texture;
   }
 
   /** Binds the sampler uniforms that read buffers (`reads`) to those buffers' newest frames. */
   bind(uniforms, reads) {
     for (const read of reads) {
-      uniforms[read.uniform].value = this.texture(read.buffer, read.sampler);
+      uniforms[read.uniform].value = this.texture(read.buffer);
       read.resolution?.set(this.width, this.height, 1);
     }
   }

@@ -294,4 +294,20 @@ describe('Shadertoy details', () => {
       expect(Math.abs(pixel - cases[i][4]), `case ${i}: ${pixel} against ${cases[i][4]}`).toBeLessThanOrEqual(1);
     });
   });
+
+  it('filters a buffer as the input reading it asks: linear between two texels, nearest on one', async () => {
+    // Buffer A holds x + 0.5 at pixel x; the Image pass samples it at x = 1, the edge between texels 0 and 1.
+    const buffer = pass('buffer-a', 'void mainImage(out vec4 c, in vec2 f) { c = vec4(f.x); }');
+    const image = (filter) =>
+      pass(
+        'image',
+        'void mainImage(out vec4 c, in vec2 f) { c = vec4(texture(iChannel0, vec2(1.0, 0.5) / iResolution.xy).r * 100.0 / 255.0, 0.0, 0.0, 1.0); }',
+        `data-channel0="buffer-a" data-filter0="${filter}"`,
+      );
+    const linear = await render({ html: buffer + image('linear'), attributes: 'time="0"' });
+    expect(linear.ready.errors).toEqual([]);
+    expect(linear.pixels[0]).toBe(100); // (0.5 + 1.5) / 2 = 1
+    const nearest = await render({ html: buffer + image('nearest'), attributes: 'time="0"' });
+    expect([50, 150]).toContain(nearest.pixels[0]); // one texel or the other, never between
+  });
 });
