@@ -50,6 +50,7 @@ function attachProgram(element, stage, { program, inputs }) {
   stage.prepasses = prepasses;
   inputs.keyboard.attach(element);
   inputs.keyboard.onChange = () => stage.scheduler.request('input');
+  inputs.videos.onSeeked = () => stage.scheduler.request('input'); // a frozen clock's video frame is in
   stage.drawListeners.add(() => inputs.keyboard.frameDone());
   if (errors.length) stage.refuse([...stage.errors, ...errors]);
 }

@@ -9,10 +9,13 @@ import {
   RedFormat,
   RepeatWrapping,
   RGBAFormat,
-  CubeTextureLoader,
+  ImageLoader,
+  NoColorSpace,
+  SRGBColorSpace,
   Texture,
   TextureLoader,
 } from 'three';
+import { loadVideo, VideoClock, videoChannel } from './shadertoyVideo.js';
 
 /**
  * A Shadertoy program's channel inputs: textures by URL (a `media` base URL or `el.media`
@@ -62,6 +65,7 @@ function applySampler(texture, sampler) {
   texture.minFilter = mipmap ? LinearMipmapLinearFilter : sampler.filter === 'linear' ? LinearFilter : NearestFilter;
   texture.magFilter = sampler.filter === 'nearest' || !sampler.filter ? NearestFilter : LinearFilter;
   texture.generateMipmaps = mipmap;
+  texture.colorSpace = sampler.srgb ? SRGBColorSpace : NoColorSpace; // sRGB: decoded to linear when sampled
   // Cubemaps stay clamped and unflipped (Shadertoy takes no repeat for them).
   if (!texture.isCubeTexture) Object.assign(texture, { wrapS: wrap, wrapT: wrap, flipY: Boolean(sampler.vflip) });
   texture.needsUpdate = true;
@@ -107,13 +111,48 @@ export class Keyboard {
   }
 }
 
-const LOADED_KINDS = ['texture', 'cubemap'];
+const LOADED_KINDS = ['texture', 'cubemap', 'video'];
 
-/** A cubemap's six faces: the path itself, then `_1`…`_5` before its extension (+X, −X, +Y, −Y, +Z, −Z). */
-function loadCube(path, where) {
+const loadImage = (source) => (typeof source === 'string' ? new ImageLoader().loadAsync(source) : source);
+
+/**
+ * A cubemap (faces +X, −X, +Y, −Y, +Z, −Z): six images given as an array in el.media; one
+ * image in a 4:3 horizontal cross; else Shadertoy's six files, the path itself and then
+ * `_1`…`_5` before its extension.
+ */
+async function loadCube(path, where) {
+  const entry = Object.hasOwn(where.media ?? {}, path) ? where.media[path] : null;
+  if (Array.isArray(entry)) {
+    if (entry.length !== 6) throw new Error(`a cubemap wants 6 faces, not ${entry.length}`);
+    return new CubeTexture(await Promise.all(entry.map(loadImage)));
+  }
+  const first = await loadImage(resolvePath(path, where));
+  if (first.width * 3 === first.height * 4) return new CubeTexture(splitCross(first));
   const dot = path.lastIndexOf('.');
-  const faces = [0, 1, 2, 3, 4, 5].map((i) => (i === 0 ? path : `${path.slice(0, dot)}_${i}${path.slice(dot)}`));
-  return new CubeTextureLoader().loadAsync(faces.map((face) => resolvePath(face, where)));
+  const face = (i) => resolvePath(`${path.slice(0, dot)}_${i}${path.slice(dot)}`, where);
+  return new CubeTexture([first, ...(await Promise.all([1, 2, 3, 4, 5].map((i) => loadImage(face(i)))))]);
+}
+
+// Where each face sits in a horizontal cross, in columns and rows of its cells:
+//      +Y
+//  −X  +Z  +X  −Z
+//      −Y
+const CROSS_CELLS = [
+  [2, 1],
+  [0, 1],
+  [1, 0],
+  [1, 2],
+  [1, 1],
+  [3, 1],
+];
+
+function splitCross(image) {
+  const size = image.width / 4;
+  return CROSS_CELLS.map(([column, row]) => {
+    const canvas = Object.assign(document.createElement('canvas'), { width: size, height: size });
+    canvas.getContext('2d').drawImage(image, column * size, row * size, size, size, 0, 0, size, size);
+    return canvas;
+  });
 }
 
 /** Where a path's image comes from: `el.media[path]`, else the `media` base URL, else the path itself (a URL). */
@@ -125,11 +164,13 @@ function resolvePath(path, { media = {}, base = null }) {
 
 /**
  * Loads every texture the program's passes read (before the first frame, so `ready` shows
- * them) and hands each channel its texture. @returns {Promise<{ texture(channel, name): { texture, size }, keyboard: Keyboard, dispose(): void }>}
+ * them) and hands each channel its texture (a video's with its clock, `time`).
+ * @returns {Promise<{ texture(channel, name): { texture, size, time? }, keyboard: Keyboard, videos: VideoClock, dispose(): void }>}
  */
 export async function loadInputs(program, { media, base, warn }) {
   const loaded = new Map();
   const keyboard = new Keyboard();
+  const videos = new VideoClock();
   const textures = [keyboard.texture];
   const load = async (path) => {
     const source = resolvePath(path, { media, base });
@@ -141,6 +182,8 @@ export async function loadInputs(program, { media, base, warn }) {
     [...new Map(wanted.map((c) => [`${c.kind} ${c.path}`, c])).values()].map(async ({ kind, path }) => {
       const key = `${kind} ${path}`;
       if (kind === 'cubemap') return loaded.set(key, await loadCube(path, { media, base }).catch(() => null));
+      if (kind === 'video')
+        return loaded.set(key, await loadVideo(resolvePath(path, { media, base })).catch(() => null));
       if (NOISE[path] && !Object.hasOwn(media ?? {}, path)) return loaded.set(key, noiseTexture(...NOISE[path]));
       loaded.set(key, await load(path).catch(() => null));
     }),
@@ -149,12 +192,22 @@ export async function loadInputs(program, { media, base, warn }) {
     if (channel.kind === 'keyboard') return { texture: keyboard.texture, size: [256, 3, 1] };
     const image = loaded.get(`${channel.kind} ${channel.path}`);
     if (!image) return missing(channel, name, warn, textures);
+    if (channel.kind === 'video') {
+      videos.add(image);
+      const video = videoChannel(image.video);
+      textures.push(applySampler(video.texture, channel.sampler));
+      return video;
+    }
     const copy = applySampler(image.clone(), channel.sampler);
     textures.push(copy);
     const { width = 1, height = 1 } = copy.image ?? {};
     return { texture: copy, size: [width, height, 1] };
   };
-  return { texture, keyboard, dispose: () => textures.forEach((t) => t.dispose()) };
+  const dispose = () => {
+    textures.forEach((t) => t.dispose());
+    videos.dispose();
+  };
+  return { texture, keyboard, videos, dispose };
 }
 
 /** A placeholder of the sampler type the channel declares, and a warning naming channel and path. */

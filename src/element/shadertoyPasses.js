@@ -192,7 +192,8 @@ function markupSampler(dataset, i, label, warnings) {
   };
   const filter = read('filter', FILTERS, 'nearest');
   const wrap = read('wrap', WRAPS, 'repeat');
-  return { filter, wrap, vflip: read('vflip', ['true', 'false'], 'false') === 'true', srgb: false };
+  const flag = (attr) => read(attr, ['true', 'false'], 'false') === 'true';
+  return { filter, wrap, vflip: flag('vflip'), srgb: flag('srgb') };
 }
 
 function markupChannel(value, dataset, i, label, ctx) {

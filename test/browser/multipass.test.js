@@ -262,7 +262,11 @@ describe('Shadertoy details', () => {
       [[1 + 0.5 / 4, 0.5 / 2], 'nearest', 'repeat', 'false', rows[0][0]],
       [[1 + 0.5 / 4, 0.5 / 2], 'nearest', 'clamp', 'false', rows[0][3]],
       [[0.25, 0.5], 'mipmap', 'clamp', 'false', (rows[0][0] + rows[0][1] + rows[1][0] + rows[1][1]) / 4], // level 1
+      [[2.5 / 4, 1.5 / 2], 'nearest', 'clamp', 'false', rows[1][2], 'true'], // sRGB: decoded to linear
     ];
+    // The sRGB transfer function (IEC 61966-2-1), in float64.
+    const linear = (v) => (v / 255 <= 0.04045 ? v / 255 / 12.92 : ((v / 255 + 0.055) / 1.055) ** 2.4) * 255;
+    cases.forEach((c) => c[5] === 'true' && (c[4] = linear(c[4])));
     const got = await page.evaluate(
       async (rows, cases) => {
         const canvas = Object.assign(document.createElement('canvas'), { width: 4, height: 2 });
@@ -270,10 +274,10 @@ describe('Shadertoy details', () => {
         rows.flat().forEach((v, i) => image.data.set([v, 0, 0, 255], i * 4));
         canvas.getContext('2d').putImageData(image, 0, 0);
         const out = [];
-        for (const [[u, v], filter, wrap, vflip] of cases) {
+        for (const [[u, v], filter, wrap, vflip, , srgb = 'false'] of cases) {
           const lod = filter === 'mipmap' ? 'textureLod(iChannel0, uv, 1.0)' : 'texture(iChannel0, uv)';
           const code = `void mainImage(out vec4 c, in vec2 f) { vec2 uv = vec2(${u}, ${v}); c = vec4(${lod}.r, 0.0, 0.0, 1.0); }`;
-          const attrs = `data-channel0="texture:tex.png" data-filter0="${filter}" data-wrap0="${wrap}" data-vflip0="${vflip}"`;
+          const attrs = `data-channel0="texture:tex.png" data-filter0="${filter}" data-wrap0="${wrap}" data-vflip0="${vflip}" data-srgb0="${srgb}"`;
           const holder = document.createElement('div');
           holder.innerHTML = `<raylab-scene time="0" style="width:4px;height:4px"><script type="x-shader/x-fragment" data-pass="image" ${attrs}>${code}</script></raylab-scene>`;
           const scene = holder.firstElementChild;
@@ -309,5 +313,97 @@ describe('Shadertoy details', () => {
     expect(linear.pixels[0]).toBe(100); // (0.5 + 1.5) / 2 = 1
     const nearest = await render({ html: buffer + image('nearest'), attributes: 'time="0"' });
     expect([50, 150]).toContain(nearest.pixels[0]); // one texel or the other, never between
+  });
+
+  it('plays a video given in el.media: its frame, its size in iChannelResolution, its time in iChannelTime', async () => {
+    warnings.length = 0;
+    const code =
+      'void mainImage(out vec4 c, in vec2 f) { vec3 r = iChannelResolution[0]; ' +
+      'c = vec4(texture(iChannel0, vec2(0.5)).g, r.x / 255.0, iChannelTime[0] >= 0.0 ? 1.0 : 0.0, 1.0); }';
+    const got = await page.evaluate(async (code) => {
+      // A stream of a 24×8 canvas painted green: a video with no file behind it.
+      const canvas = Object.assign(document.createElement('canvas'), { width: 24, height: 8 });
+      const context = canvas.getContext('2d');
+      context.fillStyle = 'rgb(0, 200, 0)';
+      context.fillRect(0, 0, 24, 8);
+      const video = Object.assign(document.createElement('video'), { muted: true, srcObject: canvas.captureStream() });
+      const paint = setInterval(() => context.fillRect(0, 0, 24, 8), 20);
+      await video.play();
+      const holder = document.createElement('div');
+      const attrs = 'data-channel0="video:/media/v/clip.webm" data-vflip0="true"';
+      holder.innerHTML = `<raylab-scene style="width:8px;height:4px"><script type="x-shader/x-fragment" data-pass="image" ${attrs}>${code}</script></raylab-scene>`;
+      const scene = holder.firstElementChild;
+      scene.media = { '/media/v/clip.webm': video };
+      document.body.append(holder);
+      const { errors } = await scene.ready;
+      await scene.stage.nextFrame(); // a video scene keeps drawing
+      const pixel = Array.from(scene.shadowRoot.querySelector('canvas').getContext('2d').getImageData(0, 0, 1, 1).data);
+      clearInterval(paint);
+      holder.remove();
+      return { errors, pixel };
+    }, code);
+    expect(got.errors).toEqual([]);
+    expect(got.pixel.slice(0, 3)).toEqual([200, 24, 255]);
+    expect(warnings).toEqual([]);
+  });
+
+  it('a video that cannot be loaded warns with its channel and path, and shows the placeholder', async () => {
+    warnings.length = 0;
+    // Two neighbouring texels of the 8×8 checker: one of them is magenta.
+    const code =
+      'void mainImage(out vec4 c, in vec2 f) { c = max(texelFetch(iChannel0, ivec2(0), 0), texelFetch(iChannel0, ivec2(1, 0), 0)); }';
+    const { ready, pixels } = await render({
+      html: pass('image', code, 'data-channel0="video:/no-such-video.webm"'),
+      attributes: 'time="0"',
+    });
+    expect(ready.errors).toEqual([]);
+    expect(warnings.some((w) => w.includes('Image iChannel0') && w.includes('/no-such-video.webm'))).toBe(true);
+    expect(pixels.slice(0, 3)).not.toEqual([0, 0, 0]);
+  });
+
+  it('splits a cubemap given as one 4:3 cross image into its six faces, +X −X +Y −Y +Z −Z', async () => {
+    const colours = [
+      [255, 0, 0],
+      [0, 255, 0],
+      [0, 0, 255],
+      [255, 255, 0],
+      [0, 255, 255],
+      [255, 0, 255],
+    ];
+    const cells = [
+      [2, 1],
+      [0, 1],
+      [1, 0],
+      [1, 2],
+      [1, 1],
+      [3, 1],
+    ];
+    const code =
+      'void mainImage(out vec4 c, in vec2 f) { vec3 d[6] = vec3[6](vec3(1, 0, 0), vec3(-1, 0, 0), vec3(0, 1, 0), ' +
+      'vec3(0, -1, 0), vec3(0, 0, 1), vec3(0, 0, -1)); c = texture(iChannel0, d[int(f.x) % 6]); }';
+    const got = await page.evaluate(
+      async (code, colours, cells) => {
+        const cross = Object.assign(document.createElement('canvas'), { width: 8, height: 6 });
+        const context = cross.getContext('2d');
+        cells.forEach(([column, row], i) => {
+          context.fillStyle = `rgb(${colours[i].join(',')})`;
+          context.fillRect(column * 2, row * 2, 2, 2);
+        });
+        const holder = document.createElement('div');
+        holder.innerHTML = `<raylab-scene time="0" style="width:6px;height:1px"><script type="x-shader/x-fragment" data-pass="image" data-channel0="cubemap:/media/a/cross.png">${code}</script></raylab-scene>`;
+        const scene = holder.firstElementChild;
+        scene.media = { '/media/a/cross.png': cross };
+        document.body.append(holder);
+        const { errors } = await scene.ready;
+        const data = scene.shadowRoot.querySelector('canvas').getContext('2d').getImageData(0, 0, 6, 1).data;
+        holder.remove();
+        return { errors, faces: [0, 1, 2, 3, 4, 5].map((i) => Array.from(data.slice(i * 4, i * 4 + 3))) };
+      },
+      code,
+      colours,
+      cells,
+    );
+    expect(got.errors).toEqual([]);
+    expect(got.faces).toEqual(colours);
   });
 });
