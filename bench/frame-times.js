@@ -5,14 +5,14 @@
 // Each figure is the median of 7 renders of the demo's shader at t = 1 into an offscreen
 // target, each followed by a 1-pixel read (timeFrames in src/runtime/profile.js); an
 // accumulating scene's figure is one frame of its samples (1 per pixel), not the converged image.
-import { demoPath, demos } from '../demos/demos.js';
+import { demoPath, sceneDemos } from '../demos/demos.js';
 import { capturePage, launchBrowser } from '../src/testing/capture.js';
 import { serveBuiltSite } from '../src/testing/site.js';
 
 const args = process.argv.slice(2);
 const size = args.find((a) => /^\d+x\d+$/.test(a)) ?? '640x360';
 const only = args.filter((a) => !/^\d+x\d+$/.test(a));
-const chosen = only.length ? demos.filter((d) => only.includes(d.slug)) : demos;
+const chosen = only.length ? sceneDemos.filter((d) => only.includes(d.slug)) : sceneDemos;
 
 const site = await serveBuiltSite();
 const browser = await launchBrowser();

@@ -17,6 +17,7 @@ import {
   depthRangeSection,
   depthRelaxSection,
   header,
+  multipassSection,
   presets,
 } from './sections.js';
 
@@ -37,6 +38,7 @@ export function writeReport(results, dir, name = 'REPORT.md') {
   }
   if (results.extra.depthRelax) out.push(...depthRelaxSection(results.extra.depthRelax));
   if (results.extra.depthRange) out.push(...depthRangeSection(results.extra.depthRange));
+  if (results.extra.multipass) out.push(...multipassSection(results.extra.multipass));
   fs.writeFileSync(path.join(dir, name), out.join('\n') + '\n');
 }
 

@@ -10,6 +10,7 @@ import { timeShader } from './measure.js';
 import { measureAdaptive } from './part-adaptive.js';
 import { measureDemo } from './part-demos.js';
 import { measureDepth } from './part-depth.js';
+import { measureMultipass } from './part-multipass.js';
 import { ALL_DEMOS, SWEEP_DEMOS, sweepValues } from './plan.js';
 import { checkResults, writeReport } from './report.js';
 
@@ -81,6 +82,7 @@ try {
   for (const slug of part('demos') ? DEMOS : []) results.demos[slug] = await measureDemo(bench, slug, sweeps);
   if (part('depth')) Object.assign(results.extra, await measureDepth(bench));
   if (part('adaptive')) results.extra.adaptive = await measureAdaptive(bench);
+  if (part('multipass')) results.extra.multipass = await measureMultipass(bench);
 } finally {
   await browser.close();
   await site.close();

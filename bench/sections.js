@@ -1,5 +1,6 @@
 // The report's sections other than the findings: the header (machine, method), presets and
-// baselines, each demo's table and frame-cost table, and the depth-range scene's tables.
+// baselines, each demo's table and frame-cost table, the depth-range scene's tables and the
+// multipass frame.
 import { raymarchQuality } from '../demos/raymarchQuality.js';
 import { costBreakdown, exp, fmt, pareto, pct, rowById } from './rows.js';
 
@@ -135,5 +136,24 @@ export function depthRangeSection(depth) {
       `| ${r.label} | ${fmt(r.meanSteps)} | ${fmt(r.maxSteps, 0)} | ${pct(r.outOfSteps)} | ${exp(r.rmse)} | ${pct(r.offShare)} |`,
     );
   out.push('');
+  return out;
+}
+
+/** A Shadertoy program's frame against the sum of its passes drawn one at a time. */
+export function multipassSection(m) {
+  const out = [
+    '## Multipass: a frame against the sum of its passes',
+    '',
+    "The reaction demo (Buffers A–D, each one Gray-Scott step, then Image) at the bench's size. Each pass is drawn alone and read back (1 pixel), then a whole frame is drawn and read once; the ratio is taken round by round. Drawn alone, a pass pays its own read, so the sum is an upper bound of the passes' work, and a frame at or under it shows the chain adds nothing measurable (ping-pong swaps, binding, uniform updates).",
+    '',
+    '| pass | ms (median) |',
+    '| --- | --- |',
+    ...m.names.map((name, i) => `| ${name} | ${fmt(m.alone[i], 2)} |`),
+    `| sum of the passes | ${fmt(m.sum, 2)} |`,
+    `| whole frame | ${fmt(m.frame, 2)} |`,
+    '',
+    `Frame against the sum, round by round: ${m.overhead >= 0 ? '+' : ''}${pct(m.overhead, 1)} (the goal: at most +10%).`,
+    '',
+  ];
   return out;
 }

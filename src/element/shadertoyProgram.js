@@ -28,19 +28,33 @@ function readerSampler(program, letter) {
 
 /** A buffer pass's uniforms: the Stage's built-in ones (the same objects), its own channels. */
 function passUniforms(stage) {
-  const shared = ['iResolution', 'iTime', 'iTimeDelta', 'iFrameRate', 'iFrame', 'iMouse', 'iDate', 'iChannelTime'];
-  const own = { iChannelResolution: { value: [0, 1, 2, 3].map(() => new Vector3(1, 1, 1)) } };
+  const shared = ['iResolution', 'iTime', 'iTimeDelta', 'iFrameRate', 'iFrame', 'iMouse', 'iDate'];
+  const own = {
+    iChannelResolution: { value: [0, 1, 2, 3].map(() => new Vector3(1, 1, 1)) },
+    iChannelTime: { value: [0, 0, 0, 0] },
+  };
   for (let i = 0; i < 4; i++) own[`iChannel${i}`] = { value: stage.uniforms[`iChannel${i}`].value };
   return { ...Object.fromEntries(shared.map((name) => [name, stage.uniforms[name]])), ...own };
 }
 
-/** Binds a pass's channels that are not buffers (textures, keyboard, placeholders). */
+/**
+ * Binds a pass's channels that are not buffers (textures, keyboard, videos, placeholders).
+ * @returns {(() => void)[]} per video channel: sets its iChannelTime and size for the frame
+ */
 function bindInputs(pass, uniforms, inputs) {
-  pass.channels.forEach((c, i) => {
-    if (!c || c.kind === 'buffer') return;
-    const { texture, size } = inputs.texture(c, `${pass.name} iChannel${i}`);
+  return pass.channels.flatMap((c, i) => {
+    if (!c || c.kind === 'buffer') return [];
+    const { texture, size, time } = inputs.texture(c, `${pass.name} iChannel${i}`);
     uniforms[`iChannel${i}`].value = texture;
     uniforms.iChannelResolution.value[i].set(...size);
+    if (!time) return [];
+    const video = texture.image;
+    return [
+      () => {
+        uniforms.iChannelTime.value[i] = time();
+        if (video.videoWidth) uniforms.iChannelResolution.value[i].set(video.videoWidth, video.videoHeight, 1);
+      },
+    ];
   });
 }
 
@@ -54,9 +68,10 @@ export function attachBuffers(stage, program, inputs) {
   const image = program.passes.find((p) => p.type === 'image');
   const buffers = program.passes.filter((p) => p.type === 'buffer');
   const order = buffers.map((b) => b.buffer);
+  const clocks = [];
   const specs = buffers.map((pass) => {
     const uniforms = passUniforms(stage);
-    bindInputs(pass, uniforms, inputs);
+    clocks.push(...bindInputs(pass, uniforms, inputs));
     const source = wrapPass({
       code: pass.code,
       name: pass.name,
@@ -72,13 +87,16 @@ export function attachBuffers(stage, program, inputs) {
       reads: bufferReads(pass, order, uniforms),
     };
   });
-  bindInputs(image, stage.uniforms, inputs);
+  clocks.push(...bindInputs(image, stage.uniforms, inputs));
   const chain = new BufferChain(stage.renderer, { quad: stage.quad, buffers: specs });
   const imageReads = bufferReads(image, order, stage.uniforms);
   const prepasses = {
-    animates: buffers.length > 0,
+    chain, // for profile.timeChain
+    animates: buffers.length > 0 || inputs.videos.animates,
     bytesPerPixel: chain.bytesPerPixel,
     draw: (renderer, frame) => {
+      inputs.videos.sync(frame.frozen, stage.uniforms.iTime.value);
+      for (const clock of clocks) clock();
       chain.resize(frame.width, frame.height);
       if (frame.frozen) simulate(chain, stage.uniforms);
       else chain.draw();

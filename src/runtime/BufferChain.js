@@ -92,14 +92,19 @@ export class BufferChain {
 
   /** One frame of every buffer, in order. */
   draw() {
-    for (const b of this.buffers) {
-      if (!b.pass.material) continue;
-      this.bind(b.pass.uniforms, b.reads);
-      const next = 1 - b.done;
-      b.pass.draw(this.renderer, b.targets[next]);
-      b.done = next;
-    }
+    for (let i = 0; i < this.buffers.length; i++) this.drawOne(i);
     this.renderer.setRenderTarget(null);
+  }
+
+  /** One frame of buffer `index` alone (its target left bound). @returns {WebGLRenderTarget|null} the target drawn */
+  drawOne(index) {
+    const b = this.buffers[index];
+    if (!b.pass.material) return null;
+    this.bind(b.pass.uniforms, b.reads);
+    const next = 1 - b.done;
+    b.pass.draw(this.renderer, b.targets[next]);
+    b.done = next;
+    return b.targets[next];
   }
 
   /** After a lost context: every pass linked anew; the next frame resizes, and so clears, the targets. */

@@ -112,3 +112,57 @@ async function queryResults(gl, queries) {
   }
   return times;
 }
+
+/**
+ * A multipass frame against its passes drawn one by one (stage.prepasses.chain: Shadertoy's
+ * buffers), interleaved for `rounds` rounds: each buffer alone, the output's pass alone,
+ * then a whole frame, each draw followed by a 1-pixel read of what it drew. The overhead is
+ * taken round by round (frame / sum of that round's passes), so drift cancels.
+ * @returns {{ names: string[], alone: number[], sum: number, frame: number, overhead: number }|null}
+ *   medians in ms; overhead the median ratio minus 1; null when the stage has no chain
+ */
+export function timeChain(stage, rounds = 9) {
+  const chain = stage.prepasses?.chain;
+  if (!chain) return null;
+  const { renderer } = stage;
+  const gl = renderer.getContext();
+  stage.resize();
+  const { width, height } = stage.canvas;
+  const pixel = new Float32Array(4);
+  const readTarget = (target) => renderer.readRenderTargetPixels(target, 0, 0, 1, 1, pixel);
+  const readCanvas = () => gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, new Uint8Array(4));
+  const timed = (body) => {
+    const start = performance.now();
+    body();
+    return performance.now() - start;
+  };
+  const drawImage = () => {
+    stage.pass.draw(renderer, null);
+    readCanvas();
+  };
+  const count = chain.buffers.length;
+  const alone = Array.from({ length: count + 1 }, () => []);
+  const frames = [];
+  const ratios = [];
+  for (let r = 0; r <= rounds; r++) {
+    const round = chain.buffers.map((_, i) => timed(() => readTarget(chain.drawOne(i))));
+    renderer.setRenderTarget(null);
+    round.push(timed(drawImage));
+    const frame = timed(() => {
+      stage.prepasses.draw(renderer, { width, height, frozen: false, changed: false });
+      drawImage();
+    });
+    if (r === 0) continue; // the first round links and warms every program
+    round.forEach((ms, i) => alone[i].push(ms));
+    frames.push(frame);
+    ratios.push(frame / round.reduce((a, b) => a + b, 0));
+  }
+  const medians = alone.map(median);
+  return {
+    names: [...chain.buffers.map((b) => b.name), 'Image'],
+    alone: medians,
+    sum: medians.reduce((a, b) => a + b, 0),
+    frame: median(frames),
+    overhead: median(ratios) - 1,
+  };
+}
