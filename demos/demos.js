@@ -3,6 +3,8 @@
  * screenshot tests all read it. Order is gallery order. Each slug has demos/<slug>/ with
  * index.html, main.js and scene.glsl. `capture` adds query parameters to the screenshot
  * (and thumbnail) capture, such as the samples per pixel of an accumulating scene.
+ * A demo with `shadertoy: true` is a Shadertoy program instead: demos/<slug>/shader.json
+ * (its JSON export) in place of scene.glsl, run by <raylab-scene>.
  */
 export const demos = [
   {
@@ -80,7 +82,18 @@ export const demos = [
     description: 'Ray tracing, raymarching and path tracing of the same spheres side by side, each timed.',
     capture: 'spp=32',
   },
+  {
+    slug: 'reaction',
+    title: 'Reaction-diffusion',
+    description:
+      'A Shadertoy program in four buffers: Gray-Scott patterns grow; drag to add catalyst, Space pauses, R reseeds.',
+    shadertoy: true,
+    capture: 'frame=250',
+  },
 ];
+
+/** The demos whose page runs scene.glsl on a Stage (the others are Shadertoy programs). */
+export const sceneDemos = demos.filter((d) => !d.shadertoy);
 
 /**
  * Pages under demos/ that are not demos (no scene of their own): the build includes them,

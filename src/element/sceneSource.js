@@ -29,6 +29,7 @@ export async function resolveScene(element) {
   const modeAttr = parseMode(element.getAttribute('mode'));
   if (element.hasAttribute('demo')) {
     const demo = await loadDemo(element.getAttribute('demo'));
+    if (demo.shadertoy) return programScene(element, parseShadertoyJson(demo.shadertoy));
     return { ...demo, uniforms: cloneUniforms(demo.uniforms), shadertoy: false };
   }
   let source;

@@ -1,4 +1,3 @@
-import { demos } from '../../demos/demos.js';
 import { parseCaptureParams } from '../scene/captureParams.js';
 import { errorWithoutPlace, formatShaderError } from '../runtime/shaderErrors.js';
 import { Stage } from '../runtime/Stage.js';
@@ -8,6 +7,7 @@ import { QualityPanel } from './QualityPanel.js';
 import { readResolution } from '../scene/quality.js';
 import { DemoSource } from './demoSource.js';
 import { attachEditor } from '../editor/editorLauncher.js';
+import { demoInfo, infoPanel } from './demoInfo.js';
 
 /**
  * Runs a demo page: canvas, info panel, error overlay, the capture contract
@@ -59,7 +59,7 @@ export function runDemo(demo) {
 
 /** Title, info panel, the canvas (at ?size) and the error overlay. Capture mode (?size) leaves the panels out. */
 function pageShell(demo, params, errors) {
-  const info = demos.find((d) => d.slug === demo.name) ?? { title: demo.name, description: '' };
+  const info = demoInfo(demo.name);
   document.title = `${info.title} · raylab`;
   const capture = params.size !== null;
   document.body.classList.toggle('capture', capture);
@@ -132,20 +132,6 @@ function showSamples(stage, capture, spp) {
   stage.drawListeners.add(({ samples }) => {
     counter.textContent = `${samples} sample${samples === 1 ? '' : 's'} per pixel${stage.converging ? '' : ' (done)'}`;
   });
-}
-
-function infoPanel(info) {
-  const panel = document.createElement('header');
-  panel.className = 'info';
-  const home = document.createElement('a');
-  home.href = '../../';
-  home.textContent = 'raylab';
-  const title = document.createElement('h1');
-  title.append(home, ` / ${info.title}`);
-  const text = document.createElement('p');
-  text.textContent = info.description;
-  panel.append(title, text);
-  return panel;
 }
 
 function fallback() {

@@ -52,10 +52,18 @@ export async function capturePage(browser, url, { keepOpen = false, timeout = 60
       ]),
     timeout,
   );
-  const canvas = await page.$('canvas');
-  const buffer = canvas ? Buffer.from(await canvas.screenshot({ type: 'png' })) : null;
+  const buffer = await screenshotScene(page);
   if (!keepOpen) await page.close();
   return { png: buffer ? PNG.sync.read(buffer) : null, buffer, ready, problems, warnings, page };
+}
+
+/**
+ * The page's picture as PNG bytes: its first canvas, else its first <raylab-scene> (a page
+ * that hosts the element: the canvas is in the element's shadow root). Null when neither.
+ */
+export async function screenshotScene(page) {
+  const target = (await page.$('canvas')) ?? (await page.$('raylab-scene'));
+  return target ? Buffer.from(await target.screenshot({ type: 'png' })) : null;
 }
 
 /** Standard deviation of the luma over the image: ~0 for a flat frame. */

@@ -1,7 +1,7 @@
 import fs from 'node:fs';
 import path from 'node:path';
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
-import { demoPath, demos } from '../../demos/demos.js';
+import { demoPath, sceneDemos } from '../../demos/demos.js';
 import { bundleGlsl } from '../../src/glsl/bundle.js';
 import { createBundler } from '../../src/glsl/pageBundle.js';
 import { encodeShareHash } from '../../src/editor/share.js';
@@ -99,9 +99,9 @@ describe('the in-page editor', () => {
         }
         return out;
       },
-      demos.map((d) => d.slug),
+      sceneDemos.map((d) => d.slug),
     );
-    for (const { slug } of demos) {
+    for (const { slug } of sceneDemos) {
       const { code, files, texts } = inPage[slug];
       const entry = `${demoPath(slug)}scene.glsl`;
       expect(files[0]).toBe(entry);

@@ -1,7 +1,7 @@
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
 import { PNG } from 'pngjs';
 import { demoPath, demos } from '../../demos/demos.js';
-import { capturePage, launchBrowser, lumaSpread } from '../../src/testing/capture.js';
+import { capturePage, launchBrowser, lumaSpread, screenshotScene } from '../../src/testing/capture.js';
 import { captureQuery, compareWithGolden } from '../../src/testing/goldens.js';
 
 const siteUrl = inject('siteUrl');
@@ -40,7 +40,7 @@ describe('every demo through the capture contract', () => {
         await stage.nextFrame();
         while (stage.converging) await stage.nextFrame();
       });
-      const again = PNG.sync.read(Buffer.from(await (await first.page.$('canvas')).screenshot({ type: 'png' })));
+      const again = PNG.sync.read(await screenshotScene(first.page));
       await first.page.close();
       expect(Buffer.compare(first.png.data, again.data), 'the frame drawn again differs').toBe(0);
     });

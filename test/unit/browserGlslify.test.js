@@ -1,7 +1,7 @@
 import fs from 'node:fs';
 import path from 'node:path';
 import { describe, expect, it } from 'vitest';
-import { demoPath, demos } from '../../demos/demos.js';
+import { demoPath, sceneDemos } from '../../demos/demos.js';
 // Loaded first: it makes glslify-bundle read GLSL ES 3.00 in Node, as the site's alias does in the page.
 import { bundleGlsl } from '../../src/glsl/bundle.js';
 import { createBundler, resolveRequire } from '../../src/glsl/pageBundle.js';
@@ -29,7 +29,7 @@ const read = (rel) => fs.readFileSync(path.join(ROOT, rel), 'utf8');
 describe('the in-page glslify', () => {
   it('bundles every demo exactly as the Node build does, #line directives and renaming included', async () => {
     const { bundle } = createBundler(library);
-    for (const { slug } of demos) {
+    for (const { slug } of sceneDemos) {
       const entry = `${demoPath(slug)}scene.glsl`;
       const node = bundleGlsl(path.join(ROOT, entry), { root: ROOT });
       const page = await bundle(entry, read(entry));

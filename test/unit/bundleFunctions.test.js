@@ -1,6 +1,6 @@
 import path from 'node:path';
 import { describe, expect, it } from 'vitest';
-import { demoPath, demos } from '../../demos/demos.js';
+import { demoPath, sceneDemos } from '../../demos/demos.js';
 import { bundleGlsl } from '../../src/glsl/bundle.js';
 
 const ROOT = path.resolve(import.meta.dirname, '../..');
@@ -16,7 +16,7 @@ export function functionDefinitions(code) {
 }
 
 describe('each demo bundles only what it calls', () => {
-  for (const { slug } of demos) {
+  for (const { slug } of sceneDemos) {
     it(`${slug}: every function in the bundle is called`, () => {
       const { code } = bundleGlsl(path.join(ROOT, demoPath(slug), 'scene.glsl'), { root: ROOT });
       const { stripped, functions } = functionDefinitions(code);

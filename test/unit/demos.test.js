@@ -1,7 +1,7 @@
 import fs from 'node:fs';
 import path from 'node:path';
 import { describe, expect, it } from 'vitest';
-import { demoPath, demos, pages } from '../../demos/demos.js';
+import { demoPath, demos, pages, sceneDemos } from '../../demos/demos.js';
 import { bundleGlsl } from '../../src/glsl/bundle.js';
 
 const ROOT = path.resolve(import.meta.dirname, '../..');
@@ -17,7 +17,7 @@ describe('the demo list', () => {
     }
   });
 
-  it('lists the fifteen demos in gallery order: seven after "ray marching (with THREE.js)", then eight ray models', () => {
+  it('lists the sixteen demos in gallery order: seven after "ray marching (with THREE.js)", eight ray models, one Shadertoy program', () => {
     expect(demos.map((d) => d.slug)).toEqual([
       'sphere',
       'csg',
@@ -34,10 +34,11 @@ describe('the demo list', () => {
       'noise',
       'clouds',
       'methods',
+      'reaction',
     ]);
   });
 
-  it('matches the folders under demos/, each with index.html, main.js and scene.glsl', () => {
+  it('matches the folders under demos/, each with index.html, main.js and scene.glsl (a Shadertoy one shader.json)', () => {
     const folders = fs
       .readdirSync(path.join(ROOT, 'demos'), { withFileTypes: true })
       .filter((e) => e.isDirectory())
@@ -47,7 +48,8 @@ describe('the demo list', () => {
     for (const { slug } of pages)
       expect(fs.existsSync(path.join(ROOT, demoPath(slug), 'index.html')), `${slug}/index.html`).toBe(true);
     for (const { slug } of demos) {
-      for (const file of ['index.html', 'main.js', 'scene.glsl']) {
+      const source = demos.find((d) => d.slug === slug).shadertoy ? 'shader.json' : 'scene.glsl';
+      for (const file of ['index.html', 'main.js', source]) {
         expect(fs.existsSync(path.join(ROOT, demoPath(slug), file)), `${slug}/${file}`).toBe(true);
       }
       const main = fs.readFileSync(path.join(ROOT, demoPath(slug), 'main.js'), 'utf8');
@@ -56,7 +58,7 @@ describe('the demo list', () => {
   });
 
   it('each scene bundles, and requires only chunks from shaders/ or npm', () => {
-    for (const { slug } of demos) {
+    for (const { slug } of sceneDemos) {
       const { files } = bundleGlsl(path.join(ROOT, demoPath(slug), 'scene.glsl'), { root: ROOT });
       for (const file of files.slice(1)) {
         expect(path.relative(ROOT, file), slug).toMatch(/^(shaders|node_modules)\//);

@@ -1,0 +1,44 @@
+import '../element/index.js';
+import { parseCaptureParams } from '../scene/captureParams.js';
+import { demoInfo, infoPanel } from './demoInfo.js';
+
+/**
+ * A gallery demo that is a Shadertoy program (demo.shadertoy, its JSON export): the page
+ * hosts one <raylab-scene> that runs it, as a visitor's page would, and honours the capture
+ * contract by handing ?t, ?frame and ?mouse to the element's attributes (?frame=N runs the
+ * buffers' frames 0..N). window.raylab = { ready, errors, stage } as on every demo page.
+ * @param {{ name: string, shadertoy: object, json?: string }} demo  json: the export's URL, linked from the panel
+ */
+export function runShadertoyDemo(demo) {
+  const params = parseCaptureParams(location.search);
+  const info = demoInfo(demo.name);
+  document.title = `${info.title} · raylab`;
+  const capture = params.size !== null;
+  document.body.classList.toggle('capture', capture);
+  const scene = document.createElement('raylab-scene');
+  scene.className = 'stage';
+  if (params.size) Object.assign(scene.style, { width: `${params.size[0]}px`, height: `${params.size[1]}px` });
+  if (params.t !== null) scene.setAttribute('time', String(params.t));
+  if (params.frame !== null) scene.setAttribute('frame', String(params.frame));
+  if (params.mouse) scene.setAttribute('mouse', params.mouse.join(','));
+  scene.shadertoy = demo.shadertoy;
+  document.body.append(scene); // first: the element is positioned, and the panel must paint above it
+  if (!capture) document.body.append(infoPanel(info, demo.json && jsonLink(demo.json)));
+  if (!capture) scene.focus({ preventScroll: true }); // its keys (Space, R) work at once
+  const errors = [];
+  const ready = scene.ready.then((frame) => {
+    errors.push(...frame.errors);
+    window.raylab.stage = scene.stage;
+    return { ...frame, errors };
+  });
+  // profile: frame timing for the bench, loaded only when asked for.
+  window.raylab = { ready, errors, stage: null, profile: () => import('../runtime/profile.js') };
+}
+
+function jsonLink(href) {
+  const link = document.createElement('a');
+  link.href = href;
+  link.download = '';
+  link.textContent = 'Shadertoy JSON';
+  return link;
+}
