@@ -3,19 +3,23 @@
 // and the gallery thumbnails (public/thumbs/<slug>.png) from the current shaders, through
 // the capture contract. Run it on purpose, look at every image it writes, then commit.
 // `npm run screenshots -- csg walker` remakes only those demos; `-- embed` only the Embed
-// page's golden (test/browser/goldens/embed.png; it has no thumbnail).
+// page's golden (test/browser/goldens/embed.png; it has no thumbnail); `-- shadertoy` only
+// the Shadertoy fixtures' goldens (shadertoy-<name>.png, from test/fixtures/shadertoy/).
 import fs from 'node:fs';
 import path from 'node:path';
 import { demoPath, demos } from '../../demos/demos.js';
 import { capturePage, launchBrowser, lumaSpread } from '../testing/capture.js';
 import { captureQuery, GOLDEN_DIR } from '../testing/goldens.js';
 import { captureEmbedPage } from '../testing/embed.js';
+import { captureShadertoy, readShadertoy } from '../testing/shadertoy.js';
+import { shadertoyFixtures } from '../../test/fixtures/shadertoy/fixtures.js';
 import { ROOT, serveBuiltSite } from '../testing/site.js';
 
 const only = process.argv.slice(2);
 const chosen = only.length ? demos.filter((d) => only.includes(d.slug)) : demos;
 const embed = only.length === 0 || only.includes('embed');
-if (chosen.length === 0 && !embed) {
+const shadertoy = only.length === 0 || only.includes('shadertoy');
+if (chosen.length === 0 && !embed && !shadertoy) {
   console.error(`no demo named ${only.join(', ')}`);
   process.exit(1);
 }
@@ -49,6 +53,21 @@ try {
     } else {
       fs.writeFileSync(path.join(GOLDEN_DIR, 'embed.png'), shot.buffer);
       console.log('embed: written');
+    }
+  }
+  for (const fixture of shadertoy ? shadertoyFixtures : []) {
+    const file = path.join(ROOT, 'test/fixtures/shadertoy', `${fixture.name}.json`);
+    const shot = await captureShadertoy(browser, `${site.url}test/fixtures/element/`, {
+      ...fixture,
+      ...readShadertoy(file, fixture.media), // media as data URLs
+    });
+    const problems = [...shot.problems, ...shot.warnings, ...shot.ready.errors.map((e) => e.message)];
+    if (problems.length || lumaSpread(shot.png) < 1) {
+      console.error(`shadertoy-${fixture.name}: not written (${problems.join('; ') || 'flat frame'})`);
+      failed = true;
+    } else {
+      fs.writeFileSync(path.join(GOLDEN_DIR, `shadertoy-${fixture.name}.png`), shot.buffer);
+      console.log(`shadertoy-${fixture.name}: written`);
     }
   }
 } finally {
