@@ -33,6 +33,22 @@ function header(kinds = []) {
   ].join('\n');
 }
 
+/**
+ * Cube A's main(), as Shadertoy writes it: each face is drawn with its four corner
+ * directions and the origin in unCorners, and mainCubemap gets the ray through the pixel.
+ */
+const CUBE_FOOTER = `
+uniform vec4 unViewport;
+uniform vec3 unCorners[5];
+void main() {
+  vec4 shadertoyColor = vec4(0.0, 0.0, 0.0, 1.0);
+  vec3 ro = unCorners[4];
+  vec2 uv = (gl_FragCoord.xy - unViewport.xy) / unViewport.zw;
+  vec3 rd = normalize(mix(mix(unCorners[0], unCorners[1], uv.x), mix(unCorners[3], unCorners[2], uv.x), uv.y) - ro);
+  mainCubemap(shadertoyColor, gl_FragCoord.xy - unViewport.xy, ro, rd);
+  gl_FragColor = shadertoyColor;
+}`;
+
 /** main(): the Image pass shows rgb at alpha 1; a buffer stores all four channels. */
 const footer = (keepAlpha) => `
 void main() {
@@ -82,14 +98,15 @@ export function wrapSource(source, name, shadertoy) {
 /**
  * One Shadertoy pass: the header, the Common tab's code, the pass's code and main(), each
  * counted from line 1 of its own file, so errors say `Common:5` or `Buffer B:3`.
- * @param {{ code: string, name: string, common?: string, kinds?: string[], keepAlpha?: boolean }} pass
+ * @param {{ code: string, name: string, common?: string, kinds?: string[], keepAlpha?: boolean, cube?: boolean }} pass
  */
-export function wrapPass({ code, name, common = '', kinds = [], keepAlpha = false }) {
+export function wrapPass({ code, name, common = '', kinds = [], keepAlpha = false, cube = false }) {
   const files = common ? ['Common', name, 'shadertoy-main'] : [name, 'shadertoy-main'];
   const names = files.map((file, i) => `${i + 1}=${label(file)}`).join(' ');
   const parts = common ? [common, code] : [code];
   const body = parts.map((text, i) => `#line 1 ${i + 1}\n${text}`).join('\n');
-  return `// glslify-files: ${names}\n${header(kinds)}\n${body}\n#line 1 ${files.length}${footer(keepAlpha)}`;
+  const main = cube ? CUBE_FOOTER : footer(keepAlpha);
+  return `// glslify-files: ${names}\n${header(kinds)}\n${body}\n#line 1 ${files.length}${main}`;
 }
 
 let black = null;

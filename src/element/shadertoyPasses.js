@@ -16,6 +16,7 @@ const LETTERS = ['A', 'B', 'C', 'D'];
 const SITE_BUFFER_IDS = ['4dXGR8', 'XsXGR8', '4sXGR8', 'XdfGR8'];
 const BUFFER_IDS = new Map(LETTERS.flatMap((l, i) => [String(257 + i), SITE_BUFFER_IDS[i]].map((id) => [id, l])));
 const CUBE_A_ID = '4dX3Rr';
+const CUBE_A = 'Cube A'; // the cube pass's name, and its key among the buffers
 const KINDS = ['buffer', 'keyboard', 'texture', 'cubemap', 'volume', 'video', 'music', 'webcam', 'mic'];
 const KIND_ALIASES = new Map([['musicstream', 'music']]);
 const NAMED_TYPES = { Image: 'image', Common: 'common', 'Cube A': 'cubemap', Sound: 'sound' };
@@ -69,6 +70,19 @@ const makePass = (letter, code, channels) => ({
   code,
   channels,
 });
+const makeCube = (code, channels) => ({ type: 'cube', name: CUBE_A, buffer: CUBE_A, code, channels });
+
+/** The passes in Shadertoy's drawing order: buffers, then Cube A, then Image. */
+function orderPasses(buffers, cubes, image, channelsOf) {
+  const passes = buffers.map(({ letter, pass }) => makePass(letter, pass.code, channelsOf(pass, `Buffer ${letter}`)));
+  for (const cube of cubes) passes.push(makeCube(cube.code, channelsOf(cube, CUBE_A)));
+  passes.push(makePass(null, image.code, channelsOf(image, 'Image')));
+  return passes;
+}
+
+function checkCubes(cubes) {
+  if (cubes.length > 1) fail(`The shader has ${cubes.length} cubemap passes; one (Cube A) is allowed`);
+}
 
 /** A buffer channel, or 'unknown' (black) with a warning when no pass writes that buffer. */
 function bufferChannel(letter, id, label, sampler, ctx) {
@@ -77,6 +91,14 @@ function bufferChannel(letter, id, label, sampler, ctx) {
     return { kind: 'buffer', buffer: letter, path: null, sampler: { ...sampler, vflip: false } };
   const what = letter ? `Buffer ${letter}, which no pass writes` : `a buffer no pass writes (id ${id})`;
   ctx.warnings.push(`${label} from ${what}: black`);
+  return { kind: 'unknown', buffer: null, path: null, sampler };
+}
+
+/** A channel reading Cube A, or 'unknown' (black) with a warning when no pass writes it. */
+function cubeChannel(label, sampler, ctx) {
+  if (ctx.letters.has(CUBE_A))
+    return { kind: 'cubemap', buffer: CUBE_A, path: null, sampler: { ...sampler, vflip: false } };
+  ctx.warnings.push(`${label} from Cube A, which no pass writes: black`);
   return { kind: 'unknown', buffer: null, path: null, sampler };
 }
 
@@ -127,10 +149,7 @@ function jsonChannel(input, label, ctx) {
     return bufferChannel(letter, id, label, sampler, ctx);
   }
   if (kind === 'keyboard') return keyboardChannel();
-  if (kind === 'cubemap' && ctx.cubeOutputs.has(id)) {
-    ctx.warnings.push(`${label} from Cube A, which is not supported: black`);
-    return { kind, buffer: null, path: null, sampler };
-  }
+  if (kind === 'cubemap' && ctx.cubeOutputs.has(id)) return cubeChannel(label, sampler, ctx);
   if (KINDS.includes(kind)) return { kind, buffer: null, path, sampler };
   ctx.warnings.push(`${label} from an input of unknown type "${raw}": black`);
   return { kind: 'unknown', buffer: null, path, sampler };
@@ -157,6 +176,7 @@ export function parseShadertoyJson(value) {
   const ctx = { warnings, outputs: new Map(), cubeOutputs: new Set([CUBE_A_ID]), letters: null };
   const buffers = [];
   const images = [];
+  const cubes = [];
   let common = '';
   shader.renderpass.forEach((pass, i) => {
     if (!pass || typeof pass !== 'object') fail(`Pass ${i} is not an object`);
@@ -167,19 +187,19 @@ export function parseShadertoyJson(value) {
     else if (type === 'image') images.push(pass);
     else if (type === 'cubemap') {
       if (outputId(pass) != null) ctx.cubeOutputs.add(String(outputId(pass)));
-      warnings.push('Cube A pass is not supported: ignored');
+      cubes.push(pass);
     } else if (type === 'sound') warnings.push(`Sound pass "${pass.name ?? 'Sound'}" is not supported: ignored`);
     else warnings.push(`Pass "${pass.name ?? i}" of type "${type}" is not supported: ignored`);
   });
   checkCounts(images.length, buffers.length);
+  checkCubes(cubes);
   const letters = buffers.map(bufferLetter);
   ctx.letters = claimLetters(letters);
+  if (cubes.length) ctx.letters.add(CUBE_A);
   for (const [i, pass] of buffers.entries())
     if (outputId(pass) != null) ctx.outputs.set(String(outputId(pass)), letters[i]);
-  const passes = buffers.map((pass, i) =>
-    makePass(letters[i], pass.code, jsonChannels(pass, `Buffer ${letters[i]}`, ctx)),
-  );
-  passes.push(makePass(null, images[0].code, jsonChannels(images[0], 'Image', ctx)));
+  const lettered = buffers.map((pass, i) => ({ letter: letters[i], pass }));
+  const passes = orderPasses(lettered, cubes, images[0], (pass, label) => jsonChannels(pass, label, ctx));
   return { name, common, passes, warnings };
 }
 
@@ -202,6 +222,7 @@ function markupChannel(value, dataset, i, label, ctx) {
   const buffer = /^buffer-([a-d])$/i.exec(value);
   if (buffer) return bufferChannel(buffer[1].toUpperCase(), null, reads, sampler, ctx);
   if (value === 'keyboard') return keyboardChannel();
+  if (value === 'cube-a') return cubeChannel(reads, sampler, ctx);
   const colon = value.indexOf(':');
   const kind = value.slice(0, colon);
   const path = value.slice(colon + 1).trim();
@@ -228,6 +249,7 @@ export function markupPasses(scripts) {
   const warnings = [];
   const buffers = [];
   const images = [];
+  const cubes = [];
   let common = '';
   scripts.forEach((script, i) => {
     const raw = script?.pass ?? (scripts.length === 1 ? 'image' : undefined);
@@ -237,14 +259,14 @@ export function markupPasses(scripts) {
     checkCode(script?.code, label);
     if (pass === 'common') common += script.code + '\n';
     else if (pass === 'image') images.push(script);
-    else if (/^buffer-[a-d]$/.test(pass)) buffers.push({ letter: pass.slice(-1).toUpperCase(), script });
+    else if (/^buffer-[a-d]$/.test(pass)) buffers.push({ letter: pass.slice(-1).toUpperCase(), pass: script });
+    else if (pass === 'cube-a') cubes.push(script);
     else warnings.push(`${label} is not a known pass: ignored`);
   });
   checkCounts(images.length, buffers.length);
+  checkCubes(cubes);
   const ctx = { warnings, letters: claimLetters(buffers.map((b) => b.letter)) };
-  const passes = buffers.map(({ letter, script }) =>
-    makePass(letter, script.code, markupChannels(script.dataset, `Buffer ${letter}`, ctx)),
-  );
-  passes.push(makePass(null, images[0].code, markupChannels(images[0].dataset, 'Image', ctx)));
+  if (cubes.length) ctx.letters.add(CUBE_A);
+  const passes = orderPasses(buffers, cubes, images[0], (script, label) => markupChannels(script.dataset, label, ctx));
   return { name: 'shadertoy', common, passes, warnings };
 }

@@ -5,6 +5,9 @@ import { wrapPass } from './shadertoy.js';
 
 const kinds = (pass) => pass.channels.map((c) => c?.kind ?? null);
 
+// Cube A's faces are 1024² on Shadertoy.
+const CUBE_SIZE = 1024;
+
 /** The Image pass's source, wrapped (what the Stage compiles). */
 export function imageSource(program) {
   const image = program.passes.find((p) => p.type === 'image');
@@ -14,7 +17,7 @@ export function imageSource(program) {
 /** Which sampler uniforms of a pass read which buffer (index in the chain), and where each buffer's size goes. */
 function bufferReads(pass, order, uniforms) {
   return pass.channels.flatMap((c, i) => {
-    if (c?.kind !== 'buffer' || !order.includes(c.buffer)) return [];
+    if (!c?.buffer || !order.includes(c.buffer)) return [];
     const resolution = uniforms.iChannelResolution.value[i];
     return [{ uniform: `iChannel${i}`, buffer: order.indexOf(c.buffer), resolution }];
   });
@@ -23,7 +26,7 @@ function bufferReads(pass, order, uniforms) {
 /** How a buffer is sampled: as its first reader's input asks (Shadertoy applies one sampler per buffer too). */
 function readerSampler(program, letter) {
   const channels = program.passes.flatMap((p) => p.channels);
-  return channels.find((c) => c?.kind === 'buffer' && c.buffer === letter)?.sampler ?? {};
+  return channels.find((c) => c?.buffer === letter)?.sampler ?? {};
 }
 
 /** A buffer pass's uniforms: the Stage's built-in ones (the same objects), its own channels. */
@@ -43,7 +46,7 @@ function passUniforms(stage) {
  */
 function bindInputs(pass, uniforms, inputs) {
   return pass.channels.flatMap((c, i) => {
-    if (!c || c.kind === 'buffer') return [];
+    if (!c || c.buffer) return [];
     const { texture, size, time } = inputs.texture(c, `${pass.name} iChannel${i}`);
     uniforms[`iChannel${i}`].value = texture;
     uniforms.iChannelResolution.value[i].set(...size);
@@ -66,23 +69,21 @@ function bindInputs(pass, uniforms, inputs) {
  */
 export function attachBuffers(stage, program, inputs) {
   const image = program.passes.find((p) => p.type === 'image');
-  const buffers = program.passes.filter((p) => p.type === 'buffer');
+  const buffers = program.passes.filter((p) => p.type === 'buffer' || p.type === 'cube');
   const order = buffers.map((b) => b.buffer);
   const clocks = [];
   const specs = buffers.map((pass) => {
+    const cube = pass.type === 'cube';
     const uniforms = passUniforms(stage);
+    if (cube) uniforms.iResolution = { value: new Vector3(CUBE_SIZE, CUBE_SIZE, 1) }; // a face's size
     clocks.push(...bindInputs(pass, uniforms, inputs));
-    const source = wrapPass({
-      code: pass.code,
-      name: pass.name,
-      common: program.common,
-      kinds: kinds(pass),
-      keepAlpha: true,
-    });
+    const { code, name } = pass;
+    const source = wrapPass({ code, name, common: program.common, kinds: kinds(pass), keepAlpha: true, cube });
     return {
-      name: pass.name,
+      name,
       source,
       uniforms,
+      cube: cube ? CUBE_SIZE : 0,
       sampler: readerSampler(program, pass.buffer),
       reads: bufferReads(pass, order, uniforms),
     };
@@ -94,6 +95,7 @@ export function attachBuffers(stage, program, inputs) {
     chain, // for profile.timeChain
     animates: buffers.length > 0 || inputs.videos.animates,
     bytesPerPixel: chain.bytesPerPixel,
+    fixedBytes: chain.fixedBytes,
     draw: (renderer, frame) => {
       inputs.videos.sync(frame.frozen, stage.uniforms.iTime.value);
       for (const clock of clocks) clock();

@@ -7,6 +7,9 @@ import {
   NearestFilter,
   RepeatWrapping,
   RGBAFormat,
+  Vector3,
+  Vector4,
+  WebGLCubeRenderTarget,
   WebGLRenderTarget,
 } from 'three';
 import { Pass } from './Pass.js';
@@ -19,6 +22,8 @@ FILTERS.mipmap = [LinearMipmapLinearFilter, LinearFilter];
  * of float targets. A pass reads another buffer's newest finished frame: this frame's when
  * that buffer was drawn earlier in the order, the previous frame's when it is itself or comes
  * later (Shadertoy's Buffer A–D). Targets are cleared to zero when made, resized or cleared.
+ * A cube buffer (Shadertoy's Cube A) is a pair of half-float cubemaps of a fixed face size,
+ * its six faces drawn in turn with their corner directions (see faceCorners).
  */
 export class BufferChain {
   /**
@@ -28,26 +33,31 @@ export class BufferChain {
    *   uniforms: each pass's own (the built-in ones can be shared with the output's pass);
    *   sampler: the filter and wrap its readers sample it with (three sets a render target's
    *   sampling once, when it is made); reads: which sampler uniform samples which buffer, and
-   *   a vec3 to hold the buffer's size
+   *   a vec3 to hold the buffer's size; cube: a face's side for a cube buffer, else 0 (its
+   *   uniforms then hold unViewport and unCorners)
    */
   constructor(renderer, { quad, buffers }) {
     this.renderer = renderer;
     this.type = renderer.extensions.has('EXT_color_buffer_float') ? FloatType : HalfFloatType;
-    this.buffers = buffers.map((spec) => ({
-      ...spec,
-      pass: new Pass({ quad, uniforms: spec.uniforms }),
-      targets: [0, 1].map(() => this.makeTarget(spec.sampler)),
-      done: 0, // the target holding the newest finished frame
-    }));
+    this.buffers = buffers.map((spec) => {
+      const uniforms = spec.cube ? { ...spec.uniforms, ...cubeUniforms(spec.cube) } : spec.uniforms;
+      return {
+        ...spec,
+        pass: new Pass({ quad, uniforms }),
+        targets: [0, 1].map(() => this.makeTarget(spec.sampler, spec.cube)),
+        done: 0, // the target holding the newest finished frame
+      };
+    });
     this.width = 1;
     this.height = 1;
   }
 
-  makeTarget(sampler = {}) {
-    const [minFilter, magFilter] = FILTERS[sampler.filter] ?? FILTERS.nearest;
-    const wrap = sampler.wrap === 'repeat' ? RepeatWrapping : ClampToEdgeWrapping;
+  makeTarget(sampler = {}, cube = 0) {
+    const [minFilter, magFilter] = FILTERS[sampler.filter] ?? FILTERS[cube ? 'linear' : 'nearest'];
+    const wrap = sampler.wrap === 'repeat' && !cube ? RepeatWrapping : ClampToEdgeWrapping;
     const generateMipmaps = minFilter === LinearMipmapLinearFilter; // made after each draw
     const options = { type: this.type, format: RGBAFormat, depthBuffer: false, generateMipmaps };
+    if (cube) return new WebGLCubeRenderTarget(cube, { ...options, type: HalfFloatType, minFilter, magFilter });
     return new WebGLRenderTarget(1, 1, { ...options, minFilter, magFilter, wrapS: wrap, wrapT: wrap });
   }
 
@@ -60,16 +70,18 @@ export class BufferChain {
   resize(width, height) {
     if (width === this.width && height === this.height) return;
     [this.width, this.height] = [width, height];
-    for (const b of this.buffers) for (const target of b.targets) target.setSize(width, height);
+    for (const b of this.buffers) if (!b.cube) for (const target of b.targets) target.setSize(width, height);
     this.clear();
   }
 
   clear() {
     for (const b of this.buffers) {
       for (const target of b.targets) {
-        this.renderer.setRenderTarget(target);
-        this.renderer.setClearColor(0x000000, 0);
-        this.renderer.clear(true, false, false);
+        for (let face = 0; face < (b.cube ? 6 : 1); face++) {
+          this.renderer.setRenderTarget(target, face);
+          this.renderer.setClearColor(0x000000, 0);
+          this.renderer.clear(true, false, false);
+        }
       }
       b.done = 0;
     }
@@ -86,7 +98,8 @@ export class BufferChain {
   bind(uniforms, reads) {
     for (const read of reads) {
       uniforms[read.uniform].value = this.texture(read.buffer);
-      read.resolution?.set(this.width, this.height, 1);
+      const side = this.buffers[read.buffer].cube;
+      read.resolution?.set(side || this.width, side || this.height, 1);
     }
   }
 
@@ -102,9 +115,18 @@ export class BufferChain {
     if (!b.pass.material) return null;
     this.bind(b.pass.uniforms, b.reads);
     const next = 1 - b.done;
-    b.pass.draw(this.renderer, b.targets[next]);
+    if (b.cube) this.drawFaces(b, b.targets[next]);
+    else b.pass.draw(this.renderer, b.targets[next]);
     b.done = next;
     return b.targets[next];
+  }
+
+  drawFaces(b, target) {
+    const corners = b.pass.uniforms.unCorners.value;
+    for (let face = 0; face < 6; face++) {
+      FACE_CORNERS[face].forEach((corner, i) => corners[i].set(...corner));
+      b.pass.draw(this.renderer, target, face);
+    }
   }
 
   /** After a lost context: every pass linked anew; the next frame resizes, and so clears, the targets. */
@@ -115,7 +137,12 @@ export class BufferChain {
 
   /** Bytes the targets take per pixel of the frame. */
   get bytesPerPixel() {
-    return this.buffers.length * 2 * (this.type === FloatType ? 16 : 8);
+    return this.buffers.filter((b) => !b.cube).length * 2 * (this.type === FloatType ? 16 : 8);
+  }
+
+  /** Bytes the cube buffers take whatever the frame's size: two half-float cubemaps each. */
+  get fixedBytes() {
+    return this.buffers.reduce((sum, b) => sum + (b.cube ? 2 * 6 * b.cube * b.cube * 8 : 0), 0);
   }
 
   dispose() {
@@ -124,4 +151,29 @@ export class BufferChain {
       for (const target of b.targets) target.dispose();
     }
   }
+}
+
+/**
+ * Each face's corner directions at pixel (0,0), (side,0), (side,side), (0,side) and the
+ * origin, in WebGL's cubemap layout (faces +X, −X, +Y, −Y, +Z, −Z; the face's first row is
+ * t = 0), so that sampling the cubemap along a direction returns the colour drawn for it.
+ */
+function faceCorners(direction) {
+  const at = (s, t) => direction(2 * s - 1, 2 * t - 1);
+  return [at(0, 0), at(1, 0), at(1, 1), at(0, 1), [0, 0, 0]];
+}
+const FACE_CORNERS = [
+  (s, t) => [1, -t, -s],
+  (s, t) => [-1, -t, s],
+  (s, t) => [s, 1, t],
+  (s, t) => [s, -1, -t],
+  (s, t) => [s, -t, 1],
+  (s, t) => [-s, -t, -1],
+].map(faceCorners);
+
+function cubeUniforms(side) {
+  return {
+    unViewport: { value: new Vector4(0, 0, side, side) },
+    unCorners: { value: [0, 1, 2, 3, 4].map(() => new Vector3()) },
+  };
 }

@@ -101,8 +101,8 @@ export class Pass {
   }
 
   /** Renders into `target` (null: the output's drawing buffer). */
-  draw(renderer, target = null) {
-    renderer.setRenderTarget(target);
+  draw(renderer, target = null, face = 0) {
+    renderer.setRenderTarget(target, face);
     renderer.render(this.scene, CAMERA);
   }
 

@@ -32,7 +32,7 @@ export class Stage {
     this.framesDrawn = 0;
     this.errors = [];
     this.halted = null; // the error of a draw that threw, until something changes
-    this.prepasses = null; // drawn first each frame, owned once set: { draw, animates, bytesPerPixel, restore, dispose }
+    this.prepasses = null; // drawn first each frame, owned once set: { draw, animates, bytesPerPixel, fixedBytes, restore, dispose }
     this.drawListeners = new Set();
     this.adaptive = new AdaptiveResolution();
     this.builtins = new Builtins(options.builtins);
@@ -195,7 +195,8 @@ export class Stage {
   bufferSize() {
     const ratio = Math.min(window.devicePixelRatio || 1, this.maxPixelRatio) * this.resolutionScale;
     const floatBytes = (this.accumulator?.bytesPerPixel ?? 0) + (this.prepasses?.bytesPerPixel ?? 0);
-    return bufferSizeFor(this.canvas, this.renderer.getContext(), ratio, pixelBudget(floatBytes));
+    const fixed = this.prepasses?.fixedBytes ?? 0;
+    return bufferSizeFor(this.canvas, this.renderer.getContext(), ratio, pixelBudget(floatBytes, fixed));
   }
 
   /** Sizes the frame to the canvas's CSS size times the capped pixel ratio, as the output fits it. */

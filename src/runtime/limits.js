@@ -59,9 +59,10 @@ export function fitSize(width, height, side, maxPixels = MAX_PIXELS) {
   };
 }
 
-/** Pixels one frame may have when each pixel also costs `floatBytes` of float render targets. */
-export function pixelBudget(floatBytes) {
-  return floatBytes > 0 ? Math.min(MAX_PIXELS, Math.floor(MAX_FLOAT_TARGET_BYTES / floatBytes)) : MAX_PIXELS;
+/** Pixels one frame may have when each pixel also costs `floatBytes` of float render targets, beside `fixedBytes` of fixed-size ones. */
+export function pixelBudget(floatBytes, fixedBytes = 0) {
+  const left = Math.max(MAX_FLOAT_TARGET_BYTES - fixedBytes, 0);
+  return floatBytes > 0 ? Math.min(MAX_PIXELS, Math.max(1, Math.floor(left / floatBytes))) : MAX_PIXELS;
 }
 
 const warnedSizes = new WeakMap();

@@ -20,11 +20,11 @@ beforeAll(async () => {
 afterAll(() => page?.close());
 
 /** Mounts one element (markup, or `el.shadertoy = json`), waits for `ready`, reads its canvas; removes it. */
-function render({ html = '', json = null, attributes = '' }) {
+function render({ html = '', json = null, attributes = '', size = [8, 4] }) {
   return page.evaluate(
-    async (html, json, attributes) => {
+    async (html, json, attributes, [width, height]) => {
       const holder = document.createElement('div');
-      holder.innerHTML = `<raylab-scene ${attributes} style="width:8px;height:4px">${html}</raylab-scene>`;
+      holder.innerHTML = `<raylab-scene ${attributes} style="width:${width}px;height:${height}px">${html}</raylab-scene>`;
       const scene = holder.firstElementChild;
       if (json) scene.shadertoy = json;
       document.body.append(holder);
@@ -37,6 +37,7 @@ function render({ html = '', json = null, attributes = '' }) {
     html,
     json,
     attributes,
+    size,
   );
 }
 
@@ -405,5 +406,39 @@ describe('Shadertoy details', () => {
     );
     expect(got.errors).toEqual([]);
     expect(got.faces).toEqual(colours);
+  });
+
+  it('draws Cube A face by face so that sampling it along a direction returns what mainCubemap drew for it', async () => {
+    const dirs = [
+      [1, 0, 0],
+      [-1, 0, 0],
+      [0, 1, 0],
+      [0, -1, 0],
+      [0, 0, 1],
+      [0, 0, -1],
+      [1, 2, 3],
+      [-3, 1, -2],
+    ];
+    const cube = pass(
+      'cube-a',
+      'void mainCubemap(out vec4 c, in vec2 f, in vec3 ro, in vec3 rd) { c = vec4(rd * 0.5 + 0.5, iResolution.x / 4096.0); }',
+    );
+    const list = dirs.map((d) => `vec3(${d.map((v) => v.toFixed(1)).join(', ')})`).join(', ');
+    const image = pass(
+      'image',
+      `void mainImage(out vec4 c, in vec2 f) { vec3 d[8] = vec3[8](${list}); ` +
+        'vec4 s = texture(iChannel0, d[int(f.x)]); c = vec4(f.y < 1.0 ? s.rgb : vec3(s.a, iChannelResolution[0].x / 4096.0, 0.0), 1.0); }',
+      'data-channel0="cube-a" data-filter0="linear"',
+    );
+    const { ready, pixels } = await render({ html: cube + image, attributes: 'time="0"', size: [8, 2] });
+    expect(ready.errors).toEqual([]);
+    // Row 0 of the canvas is its top: the second row of the shader (f.y >= 1) comes first.
+    const row = (y) => [0, 1, 2, 3, 4, 5, 6, 7].map((x) => pixels.slice((y * 8 + x) * 4, (y * 8 + x) * 4 + 3));
+    row(1).forEach((rgb, k) => {
+      const length = Math.hypot(...dirs[k]);
+      const expected = dirs[k].map((v) => (v / length) * 0.5 + 0.5).map((v) => v * 255);
+      rgb.forEach((value, c) => expect(Math.abs(value - expected[c]), `direction ${dirs[k]}`).toBeLessThanOrEqual(1.5));
+    });
+    expect(row(0)[0]).toEqual([64, 64, 0]); // a face is 1024², in the pass's iResolution and the reader's iChannelResolution
   });
 });

@@ -207,27 +207,32 @@ describe('parseShadertoyJson: samplers, letters and links', () => {
     ]);
   });
 
-  it('ignores Sound and Cube A passes with warnings; Cube A inputs become a pathless cubemap', () => {
+  it('ignores a Sound pass with a warning; links Cube A by its site id and by its output id, after the buffers', () => {
     const inputs = [
-      site(0, 'cubemap', '4dX3Rr', '/media/previz/cubemap00.png'),
+      site(0, 'cubemap', '4dX3Rr', '/media/previz/cubemap00.png', 'nearest', 'clamp', 'true'),
       api(1, 'cubemap', 41, '/media/previz/cubemap00.png', 'linear'),
     ];
-    const cube = rp('cubemap', 'Cube A', BUF_A, [], out(41));
-    const program = parseShadertoyJson(bare(inputs, rp('sound', 'Sound', SOUND), cube));
+    const cube = rp('cubemap', 'Cube A', BUF_A, [api(0, 'buffer', 257, BUFFER00)], out(41));
+    const program = parseShadertoyJson(bare(inputs, rp('sound', 'Sound', SOUND), cube, bufferPass('A', 257)));
     expect(program.passes).toEqual([
+      pass('buffer', 'Buffer A', 'A', BUF_A, EMPTY),
+      pass('cube', 'Cube A', 'Cube A', BUF_A, [ch('buffer', 'A', null, DEFAULTS), null, null, null]),
       pass('image', 'Image', null, IMAGE, [
-        ch('cubemap', null, null, DEFAULTS),
-        ch('cubemap', null, null, S('linear', 'repeat', false)),
+        ch('cubemap', 'Cube A', null, NEAREST_CLAMP), // vflip dropped, as for buffers
+        ch('cubemap', 'Cube A', null, S('linear', 'repeat', false)),
         null,
         null,
       ]),
     ]);
-    expect(program.warnings).toEqual([
-      'Sound pass "Sound" is not supported: ignored',
-      'Cube A pass is not supported: ignored',
-      'Image reads channel 0 from Cube A, which is not supported: black',
-      'Image reads channel 1 from Cube A, which is not supported: black',
-    ]);
+    expect(program.warnings).toEqual(['Sound pass "Sound" is not supported: ignored']);
+  });
+
+  it('turns Cube A inputs into unknown channels when no pass writes Cube A, and refuses two cube passes', () => {
+    const program = parseShadertoyJson(bare([site(0, 'cubemap', '4dX3Rr', '/media/previz/cubemap00.png')]));
+    expect(program.passes[0].channels[0]).toEqual(ch('unknown', null, null, DEFAULTS));
+    expect(program.warnings).toEqual(['Image reads channel 0 from Cube A, which no pass writes: black']);
+    const two = [rp('cubemap', 'Cube A', BUF_A), rp('cubemap', 'Cube A', BUF_A)];
+    expect(jsonError(bare([], ...two))).toBe('The shader has 2 cubemap passes; one (Cube A) is allowed');
   });
 });
 
@@ -284,6 +289,15 @@ describe('markupPasses', () => {
       ],
       warnings: [],
     });
+  });
+
+  it('reads a cube-a script and channels that name it', () => {
+    const program = markupPasses([
+      { pass: 'cube-a', code: BUF_A, dataset: {} },
+      { pass: 'image', code: IMAGE, dataset: { channel0: 'cube-a', filter0: 'linear' } },
+    ]);
+    expect(program.passes.map((p) => p.type)).toEqual(['cube', 'image']);
+    expect(program.passes[1].channels[0]).toEqual(ch('cubemap', 'Cube A', null, S('linear', 'repeat', false)));
   });
 
   it('takes a lone script without data-pass for the image', () => {
