@@ -125,8 +125,10 @@ export function defineSourceProperties(proto) {
       return this.shadertoyExport ?? this.getAttribute('shadertoy');
     },
     set(value) {
-      if (typeof value === 'string' && !value.trimStart().startsWith('{')) this.setAttribute('shadertoy', value);
-      else {
+      if (typeof value === 'string' && !value.trimStart().startsWith('{')) {
+        this.shadertoyExport = null; // the URL replaces an export given before
+        this.setAttribute('shadertoy', value);
+      } else {
         this.shadertoyExport = value ?? null;
         if (this.connected) this.load();
       }
@@ -139,7 +141,7 @@ export function defineSourceProperties(proto) {
     },
     set(value) {
       this.mediaEntries = value && typeof value === 'object' ? value : {};
-      if (this.connected && (this.shadertoyExport || this.hasAttribute('shadertoy'))) this.load();
+      if (this.connected && this.scene?.program) this.load(); // a Shadertoy program, in any of its forms
     },
   });
 }

@@ -3,7 +3,8 @@
  * string. Every file of the shader's dependency tree is watched, so saving any chunk, however
  * deep, re-bundles the scenes that use it; the new string reaches open pages by HMR as a
  * `raylab:glsl-update` window event ({ previous, next }), which the runtime answers by
- * swapping its shader in place (no reload, clock and mouse kept).
+ * swapping its shader in place (no reload, clock and mouse kept), and a <raylab-scene>
+ * whose inline shader is `previous` by taking `next`. Published as `raylab/vite`.
  */
 import path from 'node:path';
 import { bundleGlsl } from './bundle.js';
@@ -73,6 +74,9 @@ export function glslify({ stripComments = false } = {}) {
     },
   };
 }
+
+/** `import raylab from 'raylab/vite'; plugins: [raylab()]`. */
+export default glslify;
 
 /**
  * GLSL without its comments: text removed, line breaks kept (GLSL has no string literals, so

@@ -6,7 +6,6 @@
  */
 const FILES_COMMENT = /^\/\/ glslify-files: (.*)$/m;
 
-/** @returns {Map<number, string>} file index → path, from a bundle's header */
 /** An error with no place in any file (a refusal, a failure of three's or the browser's). */
 export const errorWithoutPlace = (message) => ({ message, file: null, line: null, context: [] });
 
@@ -19,6 +18,7 @@ function decodeName(text) {
   }
 }
 
+/** @returns {Map<number, string>} file index → path, from a bundle's header */
 export function bundleFiles(source) {
   const files = new Map();
   const match = FILES_COMMENT.exec(source);

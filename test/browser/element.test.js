@@ -1,5 +1,5 @@
 import { describe, expect, inject, it } from 'vitest';
-import { useBrowser } from '../../src/testing/capture.js';
+import { useBrowser } from '../../src/harness/useBrowser.js';
 
 // <raylab-scene> on the fixture page test/fixtures/element/ (the element from source, as a
 // bundler user gets it); the built module is exercised by embed.test.js and package.test.js.
@@ -473,6 +473,30 @@ void main() { gl_FragColor = vec4(1.0); }
     });
     expect(result.first[0]).toMatch(/no shader/);
     expect(result).toMatchObject({ second: 1, kept: true, third: 2, red: 128 });
+    expect(log.errors).toEqual([]);
+    await page.close();
+  });
+
+  it("takes raylab/vite's hot update when its inline shader is the old bundle, and only then", async () => {
+    const { page, log } = await openFixture();
+    const result = await page.evaluate(async () => {
+      const shader = (red) => `void main() { gl_FragColor = vec4(${red}, 0.0, 0.0, 1.0); }`;
+      const scenes = ['0.25', '0.5'].map((red) => {
+        const scene = document.createElement('raylab-scene');
+        scene.setAttribute('time', '0');
+        scene.innerHTML = `<script type="x-shader/x-fragment">${shader(red)}</script>`;
+        document.body.append(scene);
+        return scene;
+      });
+      await Promise.all(scenes.map((s) => s.ready));
+      const next = new Promise((r) => scenes[0].addEventListener('ready', r, { once: true }));
+      // What the plugin's module sends when the bundle changes.
+      const detail = { previous: shader('0.25'), next: shader('1.0') };
+      window.dispatchEvent(new CustomEvent('raylab:glsl-update', { detail }));
+      await next;
+      return scenes.map((s) => s.shadowRoot.querySelector('canvas').getContext('2d').getImageData(1, 1, 1, 1).data[0]);
+    });
+    expect(result).toEqual([255, 128]);
     expect(log.errors).toEqual([]);
     await page.close();
   });
