@@ -7,7 +7,7 @@
 // accumulating scene's figure is one frame of its samples (1 per pixel), not the converged image.
 import { demoPath, sceneDemos } from '../demos/demos.js';
 import { capturePage, launchBrowser } from '../src/testing/capture.js';
-import { serveBuiltSite } from '../src/testing/site.js';
+import { serveBuiltSite } from '../src/harness/site.js';
 
 const args = process.argv.slice(2);
 const size = args.find((a) => /^\d+x\d+$/.test(a)) ?? '640x360';

@@ -5,7 +5,7 @@ import os from 'node:os';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { launchBrowser } from '../src/testing/capture.js';
-import { serveBuiltSite } from '../src/testing/site.js';
+import { serveBuiltSite } from '../src/harness/site.js';
 import { timeShader } from './measure.js';
 import { measureAdaptive } from './part-adaptive.js';
 import { measureDemo } from './part-demos.js';

@@ -1,36 +1,13 @@
-import { afterAll, beforeAll } from 'vitest';
-import puppeteer from 'puppeteer-core';
 import { PNG } from 'pngjs';
-import { CHROME_FLAGS, findChrome } from './chrome.js';
 
-/** The page a shared browser keeps open, so that closing every test's pages leaves it running. */
-export const KEEP_OPEN_URL = 'about:blank#raylab-keep';
-
-/** Starts headless Chromium on SwiftShader. */
-export function startBrowser() {
-  return puppeteer.launch({ executablePath: findChrome(), headless: true, args: CHROME_FLAGS });
-}
+export { KEEP_OPEN_URL, launch, launchBrowser, startBrowser } from './browser.js';
 
 /**
- * A headless Chromium on SwiftShader: the test run's shared one when RAYLAB_BROWSER_WS names
- * it (a launch costs 2–3 s; the browser tests' global setup starts one for all files), else
- * a new one. On the shared one, close() closes the pages opened since and lets go.
- */
-export async function launchBrowser() {
-  const endpoint = process.env.RAYLAB_BROWSER_WS;
-  if (!endpoint) return startBrowser();
-  const browser = await puppeteer.connect({ browserWSEndpoint: endpoint });
-  browser.close = async () => {
-    for (const page of await browser.pages()) if (page.url() !== KEEP_OPEN_URL) await page.close().catch(() => {});
-    await browser.disconnect();
-  };
-  return browser;
-}
-
-/**
- * Opens a page through the capture contract and waits for `window.raylab.ready`.
+ * Opens a page through the capture contract and waits for `window.raylab.ready` (a raylab
+ * demo page), else for every <raylab-scene>'s `ready` (any page that embeds the element).
  * Collects console errors, page errors and failed requests; returns the canvas as PNG.
- * @returns {Promise<{ png: PNG, buffer: Buffer, ready: object, problems: string[], warnings: string[], page: import('puppeteer-core').Page }>}
+ * @returns {Promise<{ png: PNG|null, buffer: Buffer|null, ready: object, problems: string[], warnings: string[], page: import('puppeteer-core').Page }>}
+ *   png and buffer: null when the page has neither a canvas nor a <raylab-scene>
  */
 export async function capturePage(browser, url, { keepOpen = false, timeout = 60_000 } = {}) {
   const page = await browser.newPage();
@@ -47,8 +24,13 @@ export async function capturePage(browser, url, { keepOpen = false, timeout = 60
   const ready = await page.evaluate(
     (ms) =>
       Promise.race([
-        window.raylab.ready.then((r) => JSON.parse(JSON.stringify(r))),
-        new Promise((_, reject) => setTimeout(() => reject(new Error('raylab.ready did not resolve')), ms)),
+        (async () => {
+          if (window.raylab?.ready) return window.raylab.ready;
+          await customElements.whenDefined('raylab-scene');
+          const all = await Promise.all([...document.querySelectorAll('raylab-scene')].map((s) => s.ready));
+          return { ...all[0], scenes: all.length, errors: all.flatMap((r) => r.errors) };
+        })().then((r) => JSON.parse(JSON.stringify(r))),
+        new Promise((_, reject) => setTimeout(() => reject(new Error('the page was not ready in time')), ms)),
       ]),
     timeout,
   );
@@ -78,19 +60,4 @@ export function lumaSpread(png) {
   }
   const mean = sum / n;
   return Math.sqrt(Math.max(sumSq / n - mean * mean, 0));
-}
-
-/**
- * One headless Chromium for a test file: launched before its tests, closed after them.
- * @returns {() => import('puppeteer-core').Browser}
- */
-export function useBrowser() {
-  let browser = null;
-  beforeAll(async () => {
-    browser = await launchBrowser();
-  });
-  afterAll(async () => {
-    await browser?.close();
-  });
-  return () => browser;
 }

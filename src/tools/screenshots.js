@@ -9,11 +9,11 @@ import fs from 'node:fs';
 import path from 'node:path';
 import { demoPath, demos } from '../../demos/demos.js';
 import { capturePage, launchBrowser, lumaSpread } from '../testing/capture.js';
-import { captureQuery, GOLDEN_DIR } from '../testing/goldens.js';
-import { captureEmbedPage } from '../testing/embed.js';
+import { captureQuery, GOLDEN_DIR } from '../harness/goldens.js';
+import { captureEmbedPage } from '../harness/embed.js';
 import { captureShadertoy, readShadertoy } from '../testing/shadertoy.js';
 import { shadertoyFixtures } from '../../test/fixtures/shadertoy/fixtures.js';
-import { ROOT, serveBuiltSite } from '../testing/site.js';
+import { ROOT, serveBuiltSite } from '../harness/site.js';
 
 const only = process.argv.slice(2);
 const chosen = only.length ? demos.filter((d) => only.includes(d.slug)) : demos;

@@ -4,7 +4,7 @@ import crypto from 'node:crypto';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { createServer } from 'vite';
 import { launchBrowser } from '../../src/testing/capture.js';
-import { ROOT } from '../../src/testing/site.js';
+import { ROOT } from '../../src/harness/site.js';
 
 // A throwaway page under test/.tmp/ (git-ignored), so the test edits no file of the repo.
 const dir = path.join(ROOT, 'test/.tmp', `hot-${process.pid}`);

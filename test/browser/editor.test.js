@@ -6,7 +6,7 @@ import { bundleGlsl } from '../../src/glsl/bundle.js';
 import { createBundler } from '../../src/glsl/pageBundle.js';
 import { encodeShareHash } from '../../src/editor/share.js';
 import { capturePage, launchBrowser } from '../../src/testing/capture.js';
-import { ROOT } from '../../src/testing/site.js';
+import { ROOT } from '../../src/harness/site.js';
 
 // The in-page editor (src/editor/) on the sphere demo, which draws once per change: every
 // frame compared here is drawn at ?t=1, so two frames of one shader are bit-identical.

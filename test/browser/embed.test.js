@@ -1,7 +1,8 @@
 import { describe, expect, inject, it } from 'vitest';
-import { lumaSpread, useBrowser } from '../../src/testing/capture.js';
-import { compareWithGolden } from '../../src/testing/goldens.js';
-import { captureEmbedPage } from '../../src/testing/embed.js';
+import { lumaSpread } from '../../src/testing/capture.js';
+import { useBrowser } from '../../src/harness/useBrowser.js';
+import { compareWithGolden } from '../../src/harness/goldens.js';
+import { captureEmbedPage } from '../../src/harness/embed.js';
 
 // The Embed page loads the built element module (element/raylab-element.js), the file its
 // snippet tells a visitor to copy, and shows each example's markup beside the live scene.

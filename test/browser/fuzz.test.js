@@ -11,7 +11,7 @@ import fs from 'node:fs';
 import zlib from 'node:zlib';
 import fc from 'fast-check';
 import { afterAll, describe, expect, inject, it } from 'vitest';
-import { useBrowser } from '../../src/testing/capture.js';
+import { useBrowser } from '../../src/harness/useBrowser.js';
 import { countGlObjects } from '../helpers/glObjects.js';
 
 const siteUrl = inject('siteUrl');

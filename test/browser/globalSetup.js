@@ -1,5 +1,5 @@
 import { KEEP_OPEN_URL, startBrowser } from '../../src/testing/capture.js';
-import { serveBuiltSite } from '../../src/testing/site.js';
+import { serveBuiltSite } from '../../src/harness/site.js';
 
 /**
  * Builds the site once (with the test fixtures) and serves it for every browser test, and

@@ -4,9 +4,9 @@ import zlib from 'node:zlib';
 import { describe, expect, inject, it } from 'vitest';
 import { demoPath } from '../../demos/demos.js';
 import { encodeShareHash } from '../../src/editor/share.js';
-import { useBrowser } from '../../src/testing/capture.js';
+import { useBrowser } from '../../src/harness/useBrowser.js';
 import { countGlObjects } from '../helpers/glObjects.js';
-import { ROOT } from '../../src/testing/site.js';
+import { ROOT } from '../../src/harness/site.js';
 
 // Hostile and broken input, as a new user or an attacker gives it: each case ends in a clear
 // error or warning, a resolved `ready`, and nothing leaked, frozen or written where it must not be.

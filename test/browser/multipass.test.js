@@ -1,5 +1,5 @@
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
-import { useBrowser } from '../../src/testing/capture.js';
+import { useBrowser } from '../../src/harness/useBrowser.js';
 
 // Shadertoy programs with buffers in <raylab-scene>, on the element fixture page. Every
 // shader here is our own, written the way published ones are (a buffer reading itself, a

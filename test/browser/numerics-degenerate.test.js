@@ -2,7 +2,7 @@ import fs from 'node:fs';
 import path from 'node:path';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { launchBrowser } from '../../src/testing/capture.js';
-import { ROOT } from '../../src/testing/site.js';
+import { ROOT } from '../../src/harness/site.js';
 import { mulberry32 } from '../helpers/random.js';
 import { allFinite, f32, pack, runChecked, sci, unitVector } from '../helpers/numerics.js';
 import * as sdf from '../helpers/sdf64.js';

@@ -2,7 +2,7 @@ import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
 import { PNG } from 'pngjs';
 import { demoPath, demos } from '../../demos/demos.js';
 import { capturePage, launchBrowser, lumaSpread, screenshotScene } from '../../src/testing/capture.js';
-import { captureQuery, compareWithGolden } from '../../src/testing/goldens.js';
+import { captureQuery, compareWithGolden } from '../../src/harness/goldens.js';
 
 const siteUrl = inject('siteUrl');
 let browser;

@@ -1,7 +1,8 @@
 import path from 'node:path';
 import { describe, expect, inject, it } from 'vitest';
-import { lumaSpread, useBrowser } from '../../src/testing/capture.js';
-import { compareWithGolden } from '../../src/testing/goldens.js';
+import { lumaSpread } from '../../src/testing/capture.js';
+import { useBrowser } from '../../src/harness/useBrowser.js';
+import { compareWithGolden } from '../../src/harness/goldens.js';
 import { captureShadertoy, readShadertoy } from '../../src/testing/shadertoy.js';
 import { shadertoyFixtures } from '../fixtures/shadertoy/fixtures.js';
 

@@ -1,6 +1,6 @@
 import path from 'node:path';
 import { bundleGlsl } from '../../src/glsl/bundle.js';
-import { ROOT } from '../../src/testing/site.js';
+import { ROOT } from '../../src/harness/site.js';
 
 /**
  * Float read-back: runs a GLSL kernel once per input on the GPU of a Chromium page and reads
