@@ -6,6 +6,10 @@ export default defineConfig({
       {
         test: { name: 'unit', include: ['test/unit/**/*.test.js'], environment: 'node' },
       },
+      // The TypeScript declarations: `npm run test:types`, after `npm test` in CI (tsc takes ~10 s).
+      {
+        test: { name: 'types', include: ['test/types/**/*.test.js'], environment: 'node' },
+      },
       {
         test: {
           name: 'browser',

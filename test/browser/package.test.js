@@ -6,7 +6,7 @@ import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { build, preview } from 'vite';
 import { elementBuild } from '../../vite.config.js';
 import { launchBrowser } from '../../src/testing/capture.js';
-import { ROOT } from '../../src/testing/site.js';
+import { ROOT } from '../../src/harness/site.js';
 
 // raylab as a user of the package gets it: `npm pack` of the package (its `files` and
 // `exports`), unpacked into a fresh app's node_modules; then what the README promises:
@@ -21,7 +21,8 @@ let browser;
 beforeAll(async () => {
   fs.rmSync(tmp, { recursive: true, force: true });
   fs.mkdirSync(pkgDir, { recursive: true });
-  for (const entry of ['package.json', 'README.md', 'shaders'])
+  const pkg = JSON.parse(fs.readFileSync(path.join(ROOT, 'package.json'), 'utf8'));
+  for (const entry of ['package.json', ...pkg.files.filter((f) => f !== 'dist/element/')])
     fs.cpSync(path.join(ROOT, entry), path.join(pkgDir, entry), { recursive: true });
   // What `npm run build` puts in dist/element/, built from the sources of this checkout.
   await build({ configFile: false, root: ROOT, logLevel: 'warn', ...elementBuild(path.join(pkgDir, 'dist/element')) });
@@ -51,23 +52,50 @@ afterAll(async () => {
 });
 
 describe('the package', () => {
-  it('ships the element module and the chunks, not the site or the tests', () => {
+  it('ships the element, the chunks, the Node tools, their types and the CLI; not the site or the tests', () => {
     const files = execFileSync('tar', ['-tzf', tarball], { encoding: 'utf8' }).trim().split('\n');
-    expect(files).toContain('package/dist/element/raylab-element.js');
-    expect(files).toContain('package/shaders/sdf/sdBox.glsl');
-    expect(files).toContain('package/shaders/raymarch/raymarch.glsl');
-    expect(files.filter((f) => /^package\/(src|test|demos|bench)\//.test(f))).toEqual([]);
-    // three is inside the element module: installing raylab pulls nothing else in.
+    for (const file of [
+      'dist/element/raylab-element.js',
+      'shaders/sdf/sdBox.glsl',
+      'shaders/raymarch/raymarch.glsl',
+      'src/glsl/vitePlugin.js',
+      'src/testing/index.js',
+      'bin/raylab.js',
+      'types/element.d.ts',
+      'LICENSE',
+    ])
+      expect(files).toContain(`package/${file}`);
+    const outside = files.filter((f) =>
+      /^package\/(src\/(element|runtime|site|editor|harness|tools)|test|demos|bench)\//.test(f),
+    );
+    expect(outside).toEqual([]);
     const pkg = JSON.parse(fs.readFileSync(path.join(ROOT, 'package.json'), 'utf8'));
-    expect(pkg.dependencies ?? {}).toEqual({});
+    expect(pkg.private).toBeUndefined();
+    // three is inside the element module, which imports nothing: the dependencies are the Node tools'.
+    const element = fs.readFileSync(path.join(pkgDir, 'dist/element/raylab-element.js'), 'utf8');
+    // An import statement or a dynamic import() of a bare specifier, anywhere in the minified module.
+    const bare = /(?:(?:^|[;}])\s*import\s*(?:[\w*{][^;]*?from\s*)?|\bimport\(\s*)["'](?![./])[^"']*/.exec(element);
+    expect(bare?.[0], 'the element module imports a package').toBeUndefined();
+    expect(Object.keys(pkg.dependencies).sort()).toEqual(
+      [
+        'commander',
+        'glsl-tokenizer',
+        'glslify',
+        'glslify-bundle',
+        'glslify-deps',
+        'pixelmatch',
+        'pngjs',
+        'puppeteer-core',
+      ].sort(),
+    );
     // A plain `npm pack` builds the element first (this test packs with --ignore-scripts,
     // having built it from this checkout above).
     expect(pkg.scripts.prepack).toBe('vite build --mode element');
   });
 
-  it("resolves 'raylab/element' and 'raylab/shaders/…' through package.json exports", () => {
+  it("resolves 'raylab/element', '/vite', '/glslify', '/testing' and '/shaders/…' through package.json exports", () => {
     const script =
-      "for (const s of ['raylab/element', 'raylab/shaders/sdf/sdBox.glsl']) console.log(import.meta.resolve(s))";
+      "for (const s of ['raylab/element', 'raylab/shaders/sdf/sdBox.glsl', 'raylab/vite', 'raylab/glslify', 'raylab/testing']) console.log(import.meta.resolve(s))";
     const resolved = execFileSync(process.execPath, ['--input-type=module', '-e', script], {
       cwd: appDir,
       encoding: 'utf8',
@@ -76,6 +104,11 @@ describe('the package', () => {
       .split('\n');
     expect(resolved[0]).toMatch(/\/app\/node_modules\/raylab\/dist\/element\/raylab-element\.js$/);
     expect(resolved[1]).toMatch(/\/app\/node_modules\/raylab\/shaders\/sdf\/sdBox\.glsl$/);
+    expect(resolved.slice(2).map((r) => r.split('/node_modules/raylab/')[1])).toEqual([
+      'src/glsl/vitePlugin.js',
+      'src/glsl/bundle.js',
+      'src/testing/index.js',
+    ]);
   });
 
   it("lets any glslify user require('raylab/shaders/sdf/sdBox.glsl')", () => {

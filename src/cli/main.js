@@ -1,0 +1,144 @@
+import fs from 'node:fs';
+import { Command, InvalidArgumentError } from 'commander';
+import { testScenes } from '../testing/suite.js';
+import { initProject } from './init.js';
+import { formatTable, progress } from './table.js';
+
+const { version } = JSON.parse(fs.readFileSync(new URL('../../package.json', import.meta.url), 'utf8'));
+
+/** "320x180" → [320, 180], else an error naming the option. */
+function size(text) {
+  const match = /^(\d{1,5})x(\d{1,5})$/.exec(String(text));
+  if (!match || Number(match[1]) < 1 || Number(match[2]) < 1) throw new Error(`--size ${text}: want WxH, as 320x180`);
+  return [Number(match[1]), Number(match[2])];
+}
+
+const DECIMAL = /^[+-]?(\d+(\.\d*)?|\.\d+)(e[+-]?\d+)?$/i;
+
+function number(text, name, { integer = false, min = 0 } = {}) {
+  const value = DECIMAL.test(text) ? Number(text) : NaN;
+  if (!Number.isFinite(value) || value < min || (integer && !Number.isInteger(value)))
+    throw new Error(`--${name} ${text}: want ${integer ? 'a whole number' : 'a number'} >= ${min}`);
+  return value;
+}
+
+async function runTest(dir, options) {
+  const settings = {
+    update: Boolean(options.update),
+    ci: Boolean(options.ci) || Boolean(process.env.CI && process.env.CI !== 'false'),
+    size: typeof options.size === 'string' ? size(options.size) : options.size,
+    time: options.time,
+    frame: options.frame ?? null,
+    browser: options.browser,
+    threshold: options.threshold,
+    maxShare: options.maxDiff,
+    goldens: options.goldens,
+    onProgress: progress(),
+  };
+  const { rows, ok } = await testScenes(dir, settings);
+  if (rows.length === 0) {
+    console.error(`raylab test: no scenes under ${dir} (a .glsl with main() or mainImage(), or a Shadertoy .json)`);
+    return 1;
+  }
+  const share = (r) => (r.share === null ? '-' : `${(r.share * 100).toFixed(2)}%`);
+  const cells = rows.map((r) => [r.scene, r.status, share(r), `${r.ms} ms`, r.message]);
+  console.log(formatTable(['scene', 'result', 'differing', 'time', ''], cells));
+  const count = (status) => rows.filter((r) => r.status === status).length;
+  const failed = rows.length - count('pass') - count('new') - count('updated');
+  console.log(
+    `\n${rows.length} scene${rows.length === 1 ? '' : 's'}: ${count('pass')} passed, ${failed} failed` +
+      `${count('new') ? `, ${count('new')} new golden(s) written: look at them, then commit them` : ''}` +
+      `${count('updated') ? `, ${count('updated')} golden(s) updated` : ''}`,
+  );
+  return ok ? 0 : 1;
+}
+
+function runInit(dir, options) {
+  const files = initProject(dir, { raylab: options.raylab });
+  console.log(
+    `raylab init: wrote ${files.join(', ')} in ${dir}\n\nNext:\n  cd ${dir}\n  npm install && npm run dev\n  npm test`,
+  );
+  return 0;
+}
+
+/** An option parser that names the option and what it wants. */
+const parsed = (parse) => (value) => {
+  try {
+    return parse(value);
+  } catch (error) {
+    throw new InvalidArgumentError(error.message.replace(/^--\S+ \S+: /, ''));
+  }
+};
+
+function program() {
+  const cli = new Command('raylab')
+    .version(version)
+    .description('raylab: screenshot tests and projects for WebGL scenes');
+  cli.exitOverride().configureOutput({ writeErr: (text) => process.stderr.write(text) });
+  cli
+    .command('test')
+    .argument('[dir]', 'the folder to search for scenes', '.')
+    .description('Capture every scene under dir and compare it with its golden')
+    .option('--update', 'rewrite every golden from this run')
+    .option('--ci', 'fail on a missing golden instead of writing it (on when CI is set)')
+    .option('--size <WxH>', 'capture size in CSS pixels', parsed(size), '320x180')
+    .option(
+      '--time <seconds>',
+      'the frozen clock',
+      parsed((t) => number(t, 'time')),
+      1,
+    )
+    .option(
+      '--frame <n>',
+      'the frame; a Shadertoy program runs its buffers for frames 0..n',
+      parsed((n) => number(n, 'frame', { integer: true })),
+    )
+    .option('--browser <name>', 'chromium (SwiftShader) or firefox (Mesa, under Xvfb)', 'chromium')
+    .option(
+      '--threshold <t>',
+      "pixelmatch's per-pixel threshold",
+      parsed((t) => number(t, 'threshold')),
+      0.1,
+    )
+    .option(
+      '--max-diff <share>',
+      'the share of differing pixels that fails',
+      parsed((v) => number(v, 'max-diff')),
+      0.001,
+    )
+    .option('--goldens <dir>', 'where the goldens are (default: <dir>/goldens)')
+    .addHelpText(
+      'after',
+      '\nExit code 0 when every scene passes, 1 when any fails, 2 on a usage error.\nExample: raylab test scenes --update',
+    )
+    .action(async (dir, options) => (status = await runTest(dir, options)));
+  cli
+    .command('init')
+    .argument('[dir]', 'the folder to create (empty or new)', '.')
+    .description('Create a small project: Vite with the raylab plugin, one scene, its screenshot test')
+    .option('--raylab <spec>', `the raylab dependency to write (default: ^${version})`)
+    .addHelpText('after', '\nExample: raylab init my-scene')
+    .action((dir, options) => (status = runInit(dir, options)));
+  return cli;
+}
+
+let status = 0;
+
+/** Runs the command line; resolves to the exit code. */
+export async function main(argv = process.argv) {
+  status = 0;
+  const cli = program();
+  if (argv.length <= 2) {
+    cli.outputHelp();
+    return 0;
+  }
+  try {
+    await cli.parseAsync(argv);
+    return status;
+  } catch (error) {
+    if (error.code === 'commander.helpDisplayed' || error.code === 'commander.version') return 0;
+    if (error.code?.startsWith('commander.')) return 2; // commander has said what was wrong
+    console.error(`raylab: ${error.message}`);
+    return 2;
+  }
+}
