@@ -10,6 +10,19 @@ export default defineConfig({
       {
         test: { name: 'types', include: ['test/types/**/*.test.js'], environment: 'node' },
       },
+      // Export (stills, video, GIF): `npm run test:export`, after `npm test` in CI.
+      {
+        test: {
+          name: 'export',
+          include: ['test/export/**/*.test.js'],
+          environment: 'node',
+          globalSetup: ['test/browser/globalSetup.js'],
+          fileParallelism: false,
+          isolate: false,
+          testTimeout: 180_000,
+          hookTimeout: 180_000,
+        },
+      },
       {
         test: {
           name: 'browser',

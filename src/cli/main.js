@@ -2,6 +2,7 @@ import fs from 'node:fs';
 import { Command, InvalidArgumentError } from 'commander';
 import { testScenes } from '../testing/suite.js';
 import { initProject } from './init.js';
+import { render } from './render.js';
 import { formatTable, progress } from './table.js';
 
 const { version } = JSON.parse(fs.readFileSync(new URL('../../package.json', import.meta.url), 'utf8'));
@@ -51,6 +52,44 @@ async function runTest(dir, options) {
       `${count('updated') ? `, ${count('updated')} golden(s) updated` : ''}`,
   );
   return ok ? 0 : 1;
+}
+
+/** "0:120" → [0, 120]. */
+function frames(text) {
+  const match = /^(\d+):(\d+)$/.exec(text);
+  if (!match || Number(match[2]) <= Number(match[1])) throw new Error(`--frames ${text}: want FIRST:END, as 0:120`);
+  return [Number(match[1]), Number(match[2])];
+}
+
+async function runRender(target, options) {
+  const started = performance.now();
+  const files = await render(target, {
+    output: options.output,
+    size: typeof options.size === 'string' ? size(options.size) : options.size,
+    time: options.t,
+    spp: options.spp,
+    quality: options.quality,
+    frames: options.frames ?? null,
+    fps: options.fps,
+    onProgress: bar(),
+  });
+  const seconds = ((performance.now() - started) / 1000).toFixed(1);
+  console.log(
+    `raylab render: wrote ${files.length === 1 ? files[0] : `${files.length} files in ${options.output}`} in ${seconds} s`,
+  );
+  return 0;
+}
+
+/** A progress bar on a terminal (rewritten in place); nothing elsewhere. */
+function bar(stream = process.stderr) {
+  return (done, total) => {
+    if (!stream.isTTY) return;
+    const width = 30;
+    const filled = Math.round((done / total) * width);
+    stream.write(
+      `\r\x1b[2K[${'#'.repeat(filled)}${'.'.repeat(width - filled)}] ${done}/${total}${done === total ? '\n' : ''}`,
+    );
+  };
 }
 
 function runInit(dir, options) {
@@ -112,6 +151,37 @@ function program() {
       '\nExit code 0 when every scene passes, 1 when any fails, 2 on a usage error.\nExample: raylab test scenes --update',
     )
     .action(async (dir, options) => (status = await runTest(dir, options)));
+  cli
+    .command('render')
+    .argument('<target>', 'a gallery demo (csg), a scene .glsl, a Shadertoy .json, or a page URL')
+    .description('Render a still (.png), a video (.webm, .mp4), a GIF or numbered PNGs (dir/) of exact frames')
+    .requiredOption('-o, --output <file>', 'out.png, out.webm, out.mp4, out.gif or frames/')
+    .option(
+      '--t <seconds>',
+      'the time of a still',
+      parsed((t) => number(t, 't')),
+      1,
+    )
+    .option('--size <WxH>', 'the size in pixels (tiled past the device limits; up to 8192²)', parsed(size), '1280x720')
+    .option(
+      '--spp <n>',
+      'samples per pixel: jittered supersampling, or Monte Carlo samples',
+      parsed((n) => number(n, 'spp', { integer: true, min: 1 })),
+      1,
+    )
+    .option('--quality <preset>', "a gallery demo's quality preset (draft, balanced, high, reference)")
+    .option('--frames <first:end>', 'the frames of a video or PNG sequence (default 0:2×fps)', parsed(frames))
+    .option(
+      '--fps <n>',
+      'frames per second: the clock steps 1/fps a frame',
+      parsed((n) => number(n, 'fps', { min: 1 })),
+      30,
+    )
+    .addHelpText(
+      'after',
+      '\nExamples:\n  raylab render primitives --size 3840x2160 --spp 16 -o primitives.png\n  raylab render scene.glsl --frames 0:120 --fps 30 -o loop.webm',
+    )
+    .action(async (target, options) => (status = await runRender(target, options)));
   cli
     .command('init')
     .argument('[dir]', 'the folder to create (empty or new)', '.')

@@ -84,6 +84,31 @@ export class RaylabScene extends Base {
   }
 
   /** Frames drawn, frame time, size: as window.raylab.stats() on a demo page. */
+  /**
+   * A PNG of the scene at any size (in tiles past the device's limits), `spp` samples a
+   * pixel. @param {{ width?: number, height?: number, spp?: number, time?: number,
+   * signal?: AbortSignal, onProgress?: (done: number, total: number) => void }} [options]
+   * @returns {Promise<Blob>}
+   */
+  async snapshot(options = {}) {
+    const { snapshot } = await import('../export/index.js');
+    if (!this.stage) throw new Error('raylab-scene: no scene to export yet (await el.ready)');
+    return snapshot(this.stage, options);
+  }
+
+  /**
+   * A video (WebM, MP4) or GIF of exact frames: the clock steps 1/fps a frame.
+   * @param {{ fps?: number, duration?: number, start?: number, width?: number, height?: number,
+   *   format?: 'webm'|'mp4'|'gif', spp?: number, signal?: AbortSignal,
+   *   onProgress?: (done: number, total: number) => void }} [options]
+   * @returns {Promise<Blob>}
+   */
+  async record(options = {}) {
+    const { record } = await import('../export/index.js');
+    if (!this.stage) throw new Error('raylab-scene: no scene to export yet (await el.ready)');
+    return record(this.stage, options);
+  }
+
   stats() {
     return this.stage ? this.stage.stats() : null;
   }

@@ -93,9 +93,9 @@ export class Accumulator {
 
   /**
    * One frame: `renderSamples(target)` draws this frame's samples into `target`; they are
-   * added to the sum, which is then shown on the canvas.
+   * added to the sum, which is then shown on the canvas (or drawn into `output`).
    */
-  frame(width, height, renderSamples) {
+  frame(width, height, renderSamples, output = null) {
     const [current, previous, next] = this.targets;
     for (const target of this.targets) {
       if (target.width !== width || target.height !== height) {
@@ -119,7 +119,7 @@ export class Accumulator {
     renderer.render(this.scene, CAMERA);
     this.mesh.material = this.displayMaterial;
     this.displayMaterial.uniforms.accumulation.value = next.texture;
-    renderer.setRenderTarget(null);
+    renderer.setRenderTarget(output);
     renderer.render(this.scene, CAMERA);
     // The new sum becomes the previous one.
     this.targets = [current, next, previous];

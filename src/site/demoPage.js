@@ -42,6 +42,8 @@ export function runDemo(demo) {
     stats: () => stage.stats(),
     // Frame timing and float read-back for the bench, loaded only when asked for.
     profile: () => import('../runtime/profile.js'),
+    // Stills, video and GIF (src/export/), loaded only when asked for: the Export panel, `raylab render`.
+    exporter: () => import('../export/index.js'),
     quality: source.state,
     setQuality: (settings) => source.setQuality(stage, settings),
   });

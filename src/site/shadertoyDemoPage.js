@@ -32,7 +32,8 @@ export function runShadertoyDemo(demo) {
     return { ...frame, errors };
   });
   // profile: frame timing for the bench, loaded only when asked for.
-  window.raylab = { ready, errors, stage: null, profile: () => import('../runtime/profile.js') };
+  const exporter = () => import('../export/index.js');
+  window.raylab = { ready, errors, stage: null, profile: () => import('../runtime/profile.js'), exporter };
 }
 
 function jsonLink(href) {

@@ -8,6 +8,6 @@ export { findFirefox, launch, launchBrowser } from './browser.js';
 export { capturePage, lumaSpread, screenshotScene } from './capture.js';
 export { compareImages, matchGolden, MAX_DIFF_SHARE, PIXEL_THRESHOLD } from './compare.js';
 export { serveFolder, serveVite } from './serve.js';
-export { captureScene, closeHostPage, hostPage, readScene } from './scene.js';
+export { captureScene, closeHostPage, hostPage, openScene, readScene } from './scene.js';
 export { captureShadertoy, readShadertoy } from './shadertoy.js';
 export { findScenes, goldenFor, testScenes } from './suite.js';

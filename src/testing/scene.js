@@ -58,8 +58,26 @@ export function readScene(scene, { root, media } = {}) {
  * @returns {Promise<{ png: PNG, buffer: Buffer, ready: object, problems: string[], warnings: string[] }>}
  */
 export async function captureScene(browser, scene, options = {}) {
-  const { size = [320, 180], press = [], hold = [], timeout = 120_000 } = options;
-  const source = readScene(scene, options);
+  const { page, ready, problems, warnings } = await openScene(browser, scene, options);
+  try {
+    const { press = [], hold = [] } = options;
+    if (press.length || hold.length) await pressKeys(page, press, hold);
+    const buffer = Buffer.from(await (await page.$('raylab-scene')).screenshot({ type: 'png' }));
+    return { png: PNG.sync.read(buffer), buffer, ready, problems, warnings };
+  } finally {
+    await page.close();
+  }
+}
+
+/**
+ * A page with the scene in one <raylab-scene>, once it is ready: captureScene's first half,
+ * for whoever drives the element further (`raylab render`: el.snapshot, el.record). `demo`
+ * in place of a scene mounts a gallery demo (with `quality`). The caller closes the page.
+ * @returns {Promise<{ page: import('puppeteer-core').Page, ready: object, problems: string[], warnings: string[] }>}
+ */
+export async function openScene(browser, scene, options = {}) {
+  const { size = [320, 180], timeout = 120_000 } = options;
+  const source = options.demo ? { demo: options.demo, quality: options.quality ?? null } : readScene(scene, options);
   const page = await browser.newPage();
   const problems = [];
   const warnings = [];
@@ -75,11 +93,10 @@ export async function captureScene(browser, scene, options = {}) {
     await page.waitForFunction(() => customElements.get('raylab-scene'));
     const capture = { size, time: options.time ?? 1, frame: options.frame ?? null, mouse: options.mouse ?? null };
     const ready = await page.evaluate(mount, { ...source, ...capture, spp: options.spp ?? null });
-    if (press.length || hold.length) await pressKeys(page, press, hold);
-    const buffer = Buffer.from(await (await page.$('raylab-scene')).screenshot({ type: 'png' }));
-    return { png: PNG.sync.read(buffer), buffer, ready, problems, warnings };
-  } finally {
+    return { page, ready, problems, warnings };
+  } catch (error) {
     await page.close();
+    throw error;
   }
 }
 
@@ -93,14 +110,15 @@ async function pressKeys(page, press, hold) {
 }
 
 // In the page: one element, its source, media and capture attributes set before it connects.
-async function mount({ glsl, program, media, size, time, frame, mouse, spp }) {
+async function mount({ glsl, program, media, demo, quality, size, time, frame, mouse, spp }) {
   const scene = document.createElement('raylab-scene');
   Object.assign(scene.style, { display: 'block', width: `${size[0]}px`, height: `${size[1]}px` });
-  const attributes = { time, frame, mouse: mouse && mouse.join(','), spp };
+  const attributes = { demo, quality, time, frame, mouse: mouse && mouse.join(','), spp };
+  for (const [name, value] of Object.entries(attributes)) if (value === undefined) attributes[name] = null;
   for (const [name, value] of Object.entries(attributes)) if (value !== null) scene.setAttribute(name, String(value));
   if (media) scene.media = media;
   if (program) scene.shadertoy = program;
-  else {
+  else if (glsl !== undefined) {
     const script = document.createElement('script');
     script.type = 'x-shader/x-fragment';
     script.textContent = glsl;

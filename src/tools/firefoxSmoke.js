@@ -34,7 +34,8 @@ try {
     if (!shot.png || lumaSpread(shot.png) < 4) problems.push('flat frame');
     const golden = path.join(GOLDEN_DIR, `${name}.png`);
     let share = null;
-    if (shot.png && fs.existsSync(golden)) {
+    // The Embed page's layout (text, fonts) is Firefox's own: it is checked for errors and a flat frame only.
+    if (shot.png && fs.existsSync(golden) && name !== 'embed') {
       share = compareImages(shot.png, PNG.sync.read(fs.readFileSync(golden)), { threshold: FIREFOX_THRESHOLD }).share;
       if (share > FIREFOX_MAX_SHARE)
         problems.push(`${(share * 100).toFixed(1)}% of pixels differ from Chromium's golden`);

@@ -181,6 +181,24 @@ fs.copyFileSync(path.join(ROOT, 'test/types/consumer.ts'), path.join(app, 'consu
 result = run(process.execPath, [path.join(ROOT, 'node_modules/typescript/bin/tsc'), '-p', 'tsconfig.json'], app);
 expect(result.code === 0, "the TypeScript consumer compiles against the installed package's types", result.output);
 
+// raylab render: a supersampled still of the scene and a GIF of its frames.
+const bin = path.join(app, 'node_modules/.bin/raylab');
+result = run(bin, ['render', 'scenes/box.glsl', '--size', '640x360', '--spp', '4', '-o', 'out/box.png'], app);
+const png = fs.existsSync(path.join(app, 'out/box.png'))
+  ? fs.readFileSync(path.join(app, 'out/box.png'))
+  : Buffer.alloc(0);
+const pngSize = png.length > 24 ? [png.readUInt32BE(16), png.readUInt32BE(20)] : null;
+expect(result.code === 0 && pngSize?.join('x') === '640x360', 'raylab render writes a 640×360 PNG', result.output);
+result = run(bin, ['render', 'csg', '--size', '160x90', '--frames', '0:6', '--fps', '12', '-o', 'out/csg.gif'], app);
+const gif = fs.existsSync(path.join(app, 'out/csg.gif'))
+  ? fs.readFileSync(path.join(app, 'out/csg.gif'))
+  : Buffer.alloc(0);
+expect(
+  result.code === 0 && gif.subarray(0, 6).toString() === 'GIF89a',
+  'raylab render writes a GIF of a gallery demo',
+  result.output,
+);
+
 // 2. raylab init, then the README's two commands.
 const fresh = path.join(scratch, 'fresh');
 result = run(path.join(app, 'node_modules/.bin/raylab'), ['init', fresh, '--raylab', `file:${tarball}`], scratch);

@@ -1,0 +1,105 @@
+import fs from 'node:fs';
+import path from 'node:path';
+import { launch } from '../testing/browser.js';
+import { closeHostPage, openScene } from '../testing/scene.js';
+
+const VIDEO = { '.webm': 'webm', '.mp4': 'mp4', '.gif': 'gif' };
+
+/** What `-o` asks for: a PNG, a video or GIF, or a folder of numbered PNGs. */
+export function outputKind(output) {
+  if (output.endsWith('/') || (fs.existsSync(output) && fs.statSync(output).isDirectory())) return 'frames';
+  const extension = path.extname(output).toLowerCase();
+  if (extension === '.png') return 'still';
+  if (VIDEO[extension]) return VIDEO[extension];
+  throw new Error(`-o ${output}: want .png, .webm, .mp4, .gif or a folder/`);
+}
+
+/** Opens what to render: a URL (a demo page or any page with a <raylab-scene>), a gallery demo, a .glsl or a Shadertoy .json. */
+async function open(browser, target, options) {
+  if (/^https?:\/\//.test(target)) {
+    const page = await browser.newPage();
+    await page.goto(target, { waitUntil: 'load', timeout: 120_000 });
+    await page.waitForFunction(() => window.raylab?.stage || document.querySelector('raylab-scene')?.stage, {
+      timeout: 120_000,
+    });
+    return { page, problems: [] };
+  }
+  const isFile = /\.(glsl|json)$/.test(target);
+  if (isFile && !fs.existsSync(target)) throw new Error(`no file ${target}`);
+  const scene = await openScene(browser, isFile ? target : null, {
+    demo: isFile ? null : target,
+    quality: options.quality,
+    size: [64, 36], // the element on screen; the export has its own size
+    time: options.time,
+  });
+  if (scene.ready.errors.length) {
+    await scene.page.close();
+    const [first] = scene.ready.errors;
+    throw new Error(`${first.file ? `${first.file}:${first.line}: ` : ''}${first.message}`);
+  }
+  return scene;
+}
+
+// In the page: a still or a recording through the demo page's exporter or the element, as base64.
+async function exportInPage({ kind, options }) {
+  const progress = (done, total) => window.raylabRenderProgress?.(done, total);
+  const settings = { ...options, onProgress: progress };
+  let blob;
+  if (window.raylab?.stage && window.raylab.exporter) {
+    const exporter = await window.raylab.exporter();
+    const stage = window.raylab.stage;
+    blob = kind === 'still' ? await exporter.snapshot(stage, settings) : await exporter.record(stage, settings);
+  } else {
+    const scene = document.querySelector('raylab-scene');
+    blob = kind === 'still' ? await scene.snapshot(settings) : await scene.record(settings);
+  }
+  const url = await new Promise((resolve, reject) => {
+    const reader = new FileReader();
+    reader.onload = () => resolve(reader.result);
+    reader.onerror = () => reject(reader.error);
+    reader.readAsDataURL(blob);
+  });
+  return url.slice(url.indexOf(',') + 1);
+}
+
+/**
+ * `raylab render`: a still, a video, a GIF or numbered PNGs of a scene, in headless Chromium.
+ * @param {string} target a URL, a gallery demo's slug, a .glsl or a Shadertoy .json
+ * @param {{ output: string, size: number[], time: number, spp: number, quality?: string,
+ *   frames?: number[]|null, fps: number, onProgress?: (done: number, total: number) => void }} options
+ * @returns {Promise<string[]>} the files written
+ */
+export async function render(target, options) {
+  const kind = outputKind(options.output);
+  const [width, height] = options.size;
+  const browser = await launch();
+  try {
+    const { page } = await open(browser, target, options);
+    let tiles = true; // the page reports tiles or frames, except when this loop counts frames itself
+    await page.exposeFunction('raylabRenderProgress', (done, total) => tiles && options.onProgress?.(done, total));
+    const base = { width, height, spp: options.spp };
+    const write = async (file, settings, what) => {
+      const data = await page.evaluate(exportInPage, { kind: what, options: settings });
+      fs.mkdirSync(path.dirname(path.resolve(file)), { recursive: true });
+      fs.writeFileSync(file, Buffer.from(data, 'base64'));
+      return file;
+    };
+    if (kind === 'still') return [await write(options.output, { ...base, time: options.time }, 'still')];
+    const [first, last] = options.frames ?? [0, Math.round(options.fps * 2)];
+    if (kind !== 'frames') {
+      const video = { ...base, format: kind, fps: options.fps, start: first / options.fps, startFrame: first };
+      return [await write(options.output, { ...video, duration: (last - first) / options.fps }, 'video')];
+    }
+    const files = [];
+    tiles = false;
+    for (let k = first; k < last; k++) {
+      const file = path.join(options.output, `frame-${String(k).padStart(5, '0')}.png`);
+      files.push(await write(file, { ...base, time: k / options.fps, frame: k }, 'still'));
+      options.onProgress?.(k - first + 1, last - first);
+    }
+    return files;
+  } finally {
+    await browser.close();
+    await closeHostPage();
+  }
+}
