@@ -17,6 +17,7 @@ import {
   depthRangeSection,
   depthRelaxSection,
   header,
+  exportSection,
   multipassSection,
   presets,
 } from './sections.js';
@@ -39,6 +40,7 @@ export function writeReport(results, dir, name = 'REPORT.md') {
   if (results.extra.depthRelax) out.push(...depthRelaxSection(results.extra.depthRelax));
   if (results.extra.depthRange) out.push(...depthRangeSection(results.extra.depthRange));
   if (results.extra.multipass) out.push(...multipassSection(results.extra.multipass));
+  if (results.extra.export) out.push(...exportSection(results.extra.export));
   fs.writeFileSync(path.join(dir, name), out.join('\n') + '\n');
 }
 

@@ -11,6 +11,7 @@ import { measureAdaptive } from './part-adaptive.js';
 import { measureDemo } from './part-demos.js';
 import { measureDepth } from './part-depth.js';
 import { measureMultipass } from './part-multipass.js';
+import { measureExport } from './part-export.js';
 import { ALL_DEMOS, SWEEP_DEMOS, sweepValues } from './plan.js';
 import { checkResults, writeReport } from './report.js';
 
@@ -83,6 +84,7 @@ try {
   if (part('depth')) Object.assign(results.extra, await measureDepth(bench));
   if (part('adaptive')) results.extra.adaptive = await measureAdaptive(bench);
   if (part('multipass')) results.extra.multipass = await measureMultipass(bench);
+  if (part('export')) results.extra.export = await measureExport(bench);
 } finally {
   await browser.close();
   await site.close();

@@ -157,3 +157,17 @@ export function multipassSection(m) {
   ];
   return out;
 }
+
+/** Export throughput: frames of WebM out per second at 1280×720, and a still's time. */
+export function exportSection(rows) {
+  return [
+    '## Export throughput',
+    '',
+    "Recording a demo at 1280×720 (src/export: each frame rendered in 256² tiles at its exact time, then encoded to WebM with WebCodecs, VP9 where the browser has it), at one sample a pixel and at four jittered ones. A still is one frame of the same at that size, PNG-encoded. SwiftShader renders on the CPU, so these are this machine's figures; a GPU is far faster.",
+    '',
+    '| demo | samples / pixel | frames recorded | frames / s of output | a still (ms) | WebM bytes |',
+    '| --- | --- | --- | --- | --- | --- |',
+    ...rows.map((r) => `| ${r.slug} | ${r.spp} | ${r.frames} | ${fmt(r.fps, 2)} | ${fmt(r.stillMs, 0)} | ${r.bytes} |`),
+    '',
+  ];
+}

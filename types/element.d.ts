@@ -60,6 +60,41 @@ export interface SceneErrorDetail {
   log: string;
 }
 
+/** Options of el.snapshot(). */
+export interface SnapshotOptions {
+  /** Pixels; default the element's drawing buffer. */
+  width?: number;
+  height?: number;
+  /** Samples per pixel: jittered supersampling, or a Monte Carlo scene's samples (default 1). */
+  spp?: number;
+  /** The scene's time in seconds (default: the time it shows now). */
+  time?: number;
+  /** The `frame` uniform (a Shadertoy program runs its buffers for frames 0..frame). */
+  frame?: number;
+  /** Tile side in pixels (default 256). */
+  tile?: number;
+  /** Stops the export: it rejects with an AbortError. */
+  signal?: AbortSignal;
+  /** Tiles done of the total. */
+  onProgress?: (done: number, total: number) => void;
+}
+
+/** Options of el.record(). */
+export interface RecordOptions extends Omit<SnapshotOptions, 'time' | 'frame' | 'tile'> {
+  /** Frames per second (default 30). */
+  fps?: number;
+  /** Seconds (default 2): fps × duration frames. */
+  duration?: number;
+  /** The first frame's time (default 0). */
+  start?: number;
+  /** The first frame's `frame` uniform (default start × fps). */
+  startFrame?: number;
+  /** The container (default 'webm'): VP9, AV1 or VP8 in WebM; H.264, VP9 or AV1 in MP4; or a GIF. */
+  format?: 'webm' | 'mp4' | 'gif';
+  /** Frames done of the total. */
+  onProgress?: (done: number, total: number) => void;
+}
+
 /** What `el.stats()` gives: frames drawn, frame time, render scale, samples, size. */
 export interface SceneStats {
   /** Frames drawn since the scene was mounted. */
@@ -204,6 +239,10 @@ export declare class RaylabScene extends HTMLElement {
   pause(): void;
   /** Frames drawn, frame time, size; null before a scene is mounted. */
   stats(): SceneStats | null;
+  /** A PNG of the scene at any size (tiled past the device's limits, up to 8192²), `spp` samples a pixel. */
+  snapshot(options?: SnapshotOptions): Promise<Blob>;
+  /** A WebM, MP4 or GIF of exact frames: the clock steps 1/fps a frame however slow the scene. */
+  record(options?: RecordOptions): Promise<Blob>;
 
   addEventListener<K extends keyof RaylabSceneEventMap>(
     type: K,

@@ -229,6 +229,12 @@ export declare function hostPage(): Promise<string>;
 export declare function closeHostPage(): Promise<void>;
 /** A scene as the element takes it: a `.glsl` file (bundled), a `.json` Shadertoy export, or a SceneSource as is. */
 export declare function readScene(scene: string | SceneSource, options?: ReadSceneOptions): SceneSource;
+/** A page with the scene mounted in one <raylab-scene>, once ready (captureScene's first half; the caller closes the page). */
+export declare function openScene(
+  browser: Browser,
+  scene: string | SceneSource | null,
+  options?: CaptureSceneOptions & { demo?: string | null; quality?: string | null },
+): Promise<{ page: Page; ready: CapturedReady; problems: string[]; warnings: string[] }>;
 /** Renders a scene in a <raylab-scene> under the capture contract and captures it. */
 export declare function captureScene(
   browser: Browser,

@@ -54,6 +54,13 @@ async function runTest(dir, options) {
   return ok ? 0 : 1;
 }
 
+/** "0.6,0.5" → [0.6, 0.5]. */
+function mouse(text) {
+  const parts = text.split(',').map((part) => number(part.trim(), 'mouse'));
+  if (parts.length !== 2 || parts.some((v) => v > 1)) throw new Error(`--mouse ${text}: want X,Y, each 0..1`);
+  return parts;
+}
+
 /** "0:120" → [0, 120]. */
 function frames(text) {
   const match = /^(\d+):(\d+)$/.exec(text);
@@ -67,6 +74,8 @@ async function runRender(target, options) {
     output: options.output,
     size: typeof options.size === 'string' ? size(options.size) : options.size,
     time: options.t,
+    frame: options.frame ?? null,
+    mouse: options.mouse ?? null,
     spp: options.spp,
     quality: options.quality,
     frames: options.frames ?? null,
@@ -162,6 +171,12 @@ function program() {
       parsed((t) => number(t, 't')),
       1,
     )
+    .option(
+      '--frame <n>',
+      "a still's frame (a Shadertoy program runs frames 0..n)",
+      parsed((n) => number(n, 'frame', { integer: true })),
+    )
+    .option('--mouse <x,y>', 'the pointer held at x,y, each 0..1, origin bottom-left', parsed(mouse))
     .option('--size <WxH>', 'the size in pixels (tiled past the device limits; up to 8192²)', parsed(size), '1280x720')
     .option(
       '--spp <n>',

@@ -31,6 +31,8 @@ async function open(browser, target, options) {
     quality: options.quality,
     size: [64, 36], // the element on screen; the export has its own size
     time: options.time,
+    frame: options.frame ?? null,
+    mouse: options.mouse ?? null,
   });
   if (scene.ready.errors.length) {
     await scene.page.close();
@@ -65,8 +67,11 @@ async function exportInPage({ kind, options }) {
 /**
  * `raylab render`: a still, a video, a GIF or numbered PNGs of a scene, in headless Chromium.
  * @param {string} target a URL, a gallery demo's slug, a .glsl or a Shadertoy .json
- * @param {{ output: string, size: number[], time: number, spp: number, quality?: string,
- *   frames?: number[]|null, fps: number, onProgress?: (done: number, total: number) => void }} options
+ * @param {{ output: string, size: number[], time: number, frame?: number|null, mouse?: number[]|null,
+ *   spp: number, quality?: string, frames?: number[]|null, fps: number,
+ *   onProgress?: (done: number, total: number) => void }} options
+ *   frame: a still's frame (a Shadertoy program runs its buffers for frames 0..frame); mouse:
+ *   the pointer held at X,Y, 0..1 of the image
  * @returns {Promise<string[]>} the files written
  */
 export async function render(target, options) {
@@ -84,7 +89,12 @@ export async function render(target, options) {
       fs.writeFileSync(file, Buffer.from(data, 'base64'));
       return file;
     };
-    if (kind === 'still') return [await write(options.output, { ...base, time: options.time }, 'still')];
+    const still = {
+      ...base,
+      time: options.time,
+      ...(options.frame === undefined || options.frame === null ? {} : { frame: options.frame }),
+    };
+    if (kind === 'still') return [await write(options.output, still, 'still')];
     const [first, last] = options.frames ?? [0, Math.round(options.fps * 2)];
     if (kind !== 'frames') {
       const video = { ...base, format: kind, fps: options.fps, start: first / options.fps, startFrame: first };

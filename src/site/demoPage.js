@@ -4,6 +4,7 @@ import { Stage } from '../runtime/Stage.js';
 import { GLSL_UPDATE_EVENT } from '../glsl/core.js';
 import { NO_WEBGL2 } from '../runtime/renderer.js';
 import { QualityPanel } from './QualityPanel.js';
+import { ExportPanel } from './ExportPanel.js';
 import { readResolution } from '../scene/quality.js';
 import { DemoSource } from './demoSource.js';
 import { attachEditor } from '../editor/editorLauncher.js';
@@ -106,6 +107,7 @@ function addPanels({ demo, stage, source, search, capture }) {
     document.body.append(holder);
     const { quality, state } = source;
     new QualityPanel({ container: holder, stage, quality, state, rebuild: () => source.rebuild(stage) });
+    new ExportPanel({ container: holder, stage, name: demo.name });
   }
 }
 

@@ -1,7 +1,7 @@
 #!/usr/bin/env node
 // `npm run screenshots`: remakes the screenshot goldens (test/browser/goldens/<slug>.png)
-// and the gallery thumbnails (public/thumbs/<slug>.png) from the current shaders, through
-// the capture contract. Run it on purpose, look at every image it writes, then commit.
+// from the current shaders, through the capture contract (the gallery's cards are
+// `npm run thumbnails`). Run it on purpose, look at every image it writes, then commit.
 // `npm run screenshots -- csg walker` remakes only those demos; `-- embed` only the Embed
 // page's golden (test/browser/goldens/embed.png; it has no thumbnail); `-- shadertoy` only
 // the Shadertoy fixtures' goldens (shadertoy-<name>.png, from test/fixtures/shadertoy/).
@@ -25,9 +25,7 @@ if (chosen.length === 0 && !embed && !shadertoy) {
 }
 const site = await serveBuiltSite();
 const browser = await launchBrowser();
-const thumbs = path.join(ROOT, 'public/thumbs');
 fs.mkdirSync(GOLDEN_DIR, { recursive: true });
-fs.mkdirSync(thumbs, { recursive: true });
 let failed = false;
 try {
   for (const demo of chosen) {
@@ -41,7 +39,6 @@ try {
       continue;
     }
     fs.writeFileSync(path.join(GOLDEN_DIR, `${slug}.png`), shot.buffer);
-    fs.writeFileSync(path.join(thumbs, `${slug}.png`), shot.buffer);
     console.log(`${slug}: written (${Math.round(performance.now() - started)} ms)`);
   }
   if (embed) {

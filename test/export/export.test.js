@@ -62,16 +62,28 @@ describe('stills', () => {
     await page.close();
   });
 
-  it('refuses a still past 8192² with a message, and the element keeps drawing', async () => {
+  it('refuses a still past 8192² with a message, tiles one wider than the device draws, and the element keeps drawing', async () => {
     const { page, problems } = await openScene();
     const result = await page.evaluate(async () => {
       const scene = document.querySelector('raylab-scene');
       const error = await scene.snapshot({ width: 16384, height: 16384 }).catch((e) => e.message);
       const small = await scene.snapshot({ width: 64, height: 32 });
-      return { error, small: small.size > 0 };
+      // Wider than the device can draw or sample at once: tiled, and the picture's far end right.
+      const gl = scene.stage.renderer.getContext();
+      const side = Math.min(gl.getParameter(gl.MAX_TEXTURE_SIZE), gl.getParameter(gl.MAX_VIEWPORT_DIMS)[0]);
+      const wide = await createImageBitmap(await scene.snapshot({ width: side + 808, height: 4 }));
+      const context = Object.assign(document.createElement('canvas'), { width: wide.width, height: 4 }).getContext(
+        '2d',
+      );
+      context.drawImage(wide, 0, 0);
+      const last = Array.from(context.getImageData(wide.width - 1, 0, 1, 1).data);
+      return { error, small: small.size > 0, side, wide: [wide.width, wide.height], last };
     });
     expect(result.error).toMatch(/16384×16384 is over 67108864 pixels/);
     expect(result.small).toBe(true);
+    expect(result.wide).toEqual([result.side + 808, 4]);
+    // The last column's uv.x is (width - 0.5) / width: red 255, as the scene writes it.
+    expect(result.last[0]).toBe(255);
     expect(problems).toEqual([]);
     await page.close();
   });

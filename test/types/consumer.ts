@@ -187,3 +187,12 @@ export {
   frame,
   nope,
 };
+
+// Export: a still and a recording, with their options checked.
+export async function exports(el: RaylabScene): Promise<number> {
+  const still: Blob = await el.snapshot({ width: 3840, height: 2160, spp: 16 });
+  const video: Blob = await el.record({ fps: 30, duration: 2, format: 'webm', onProgress: (done, total) => done / total });
+  // @ts-expect-error a format the element does not write
+  await el.record({ format: 'avi' });
+  return still.size + video.size;
+}

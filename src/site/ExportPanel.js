@@ -1,0 +1,72 @@
+import GUI from 'lil-gui';
+
+const STILL_UNITS = 'tiles';
+
+/** Seconds as "12 s" or "3 min". */
+const duration = (seconds) => (seconds < 90 ? `${Math.ceil(seconds)} s` : `${Math.round(seconds / 60)} min`);
+
+/**
+ * A demo page's Export panel (lil-gui, closed at first): a still (PNG), a video (WebM) or a
+ * GIF of the scene as it is now, the edited shader included, at a size, samples per pixel,
+ * fps and duration of the visitor's choosing; a progress line with the count and the time
+ * left, and Cancel. The encoders (src/export/) load on the first export.
+ */
+export class ExportPanel {
+  constructor({ container, stage, name }) {
+    this.stage = stage;
+    this.name = name;
+    this.controller = null;
+    this.gui = new GUI({ container, title: 'export', width: 260 }).close();
+    const s = (this.settings = { width: 1920, height: 1080, spp: 4, fps: 30, seconds: 4, progress: 'ready' });
+    this.gui.add(s, 'width', 16, 8192, 1);
+    this.gui.add(s, 'height', 16, 8192, 1);
+    this.gui.add(s, 'spp', 1, 256, 1).name('samples / pixel');
+    this.gui.add(s, 'fps', 1, 60, 1);
+    this.gui.add(s, 'seconds', 0.1, 60, 0.1).name('duration (s)');
+    const actions = {
+      still: () => this.run('still'),
+      video: () => this.run('webm'),
+      gif: () => this.run('gif'),
+      cancel: () => this.controller?.abort(),
+    };
+    this.gui.add(actions, 'still').name('still (PNG)');
+    this.gui.add(actions, 'video').name('video (WebM)');
+    this.gui.add(actions, 'gif').name('GIF');
+    this.gui.add(actions, 'cancel').name('cancel');
+    this.gui.add(s, 'progress').name('progress').disable().listen();
+  }
+
+  async run(kind) {
+    if (this.controller) return; // one export at a time
+    const s = this.settings;
+    this.controller = new AbortController();
+    const started = performance.now();
+    const onProgress = (done, total) => {
+      const left = ((performance.now() - started) / 1000 / done) * (total - done);
+      s.progress = `${done}/${total} ${kind === 'still' ? STILL_UNITS : 'frames'}, ${duration(left)} left`;
+    };
+    const options = { width: s.width, height: s.height, spp: s.spp, signal: this.controller.signal, onProgress };
+    try {
+      s.progress = 'starting';
+      const { record, snapshot } = await import('../export/index.js');
+      const blob =
+        kind === 'still'
+          ? await snapshot(this.stage, options)
+          : await record(this.stage, { ...options, format: kind, fps: s.fps, duration: s.seconds });
+      download(blob, `${this.name}.${kind === 'still' ? 'png' : kind}`);
+      s.progress = `done in ${duration((performance.now() - started) / 1000)}`;
+    } catch (error) {
+      s.progress = error.name === 'AbortError' ? 'cancelled' : `failed: ${error.message}`;
+    } finally {
+      this.controller = null;
+    }
+  }
+}
+
+function download(blob, name) {
+  const link = Object.assign(document.createElement('a'), { href: URL.createObjectURL(blob), download: name });
+  document.body.append(link);
+  link.click();
+  link.remove();
+  setTimeout(() => URL.revokeObjectURL(link.href), 60_000);
+}
