@@ -18,6 +18,8 @@ import {
   depthRelaxSection,
   header,
   exportSection,
+  firstFrameSection,
+  pathtraceSection,
   multipassSection,
   presets,
 } from './sections.js';
@@ -41,6 +43,8 @@ export function writeReport(results, dir, name = 'REPORT.md') {
   if (results.extra.depthRange) out.push(...depthRangeSection(results.extra.depthRange));
   if (results.extra.multipass) out.push(...multipassSection(results.extra.multipass));
   if (results.extra.export) out.push(...exportSection(results.extra.export));
+  if (results.extra.pathtrace) out.push(...pathtraceSection(results.extra.pathtrace));
+  if (results.extra.firstframe) out.push(...firstFrameSection(results.extra.firstframe));
   fs.writeFileSync(path.join(dir, name), out.join('\n') + '\n');
 }
 

@@ -12,6 +12,8 @@ import { measureDemo } from './part-demos.js';
 import { measureDepth } from './part-depth.js';
 import { measureMultipass } from './part-multipass.js';
 import { measureExport } from './part-export.js';
+import { measurePathtrace } from './part-pathtrace.js';
+import { measureFirstFrame } from './part-firstframe.js';
 import { ALL_DEMOS, SWEEP_DEMOS, sweepValues } from './plan.js';
 import { checkResults, writeReport } from './report.js';
 
@@ -85,6 +87,8 @@ try {
   if (part('adaptive')) results.extra.adaptive = await measureAdaptive(bench);
   if (part('multipass')) results.extra.multipass = await measureMultipass(bench);
   if (part('export')) results.extra.export = await measureExport(bench);
+  if (part('pathtrace')) results.extra.pathtrace = await measurePathtrace(bench);
+  if (part('firstframe')) results.extra.firstframe = await measureFirstFrame(bench);
 } finally {
   await browser.close();
   await site.close();

@@ -171,3 +171,34 @@ export function exportSection(rows) {
     '',
   ];
 }
+
+/** The path tracer's error at equal time, each integrator against the old one. */
+export function pathtraceSection(p) {
+  const [old] = p.rows;
+  return [
+    '## Path tracer: error at equal time',
+    '',
+    `The Cornell box at ${p.size.join('×')}, the balanced preset (8 bounces). The reference has the same 8 bounces (so the error is each integrator's noise, and the clamp's bias), MIS and no clamp, at ${p.reference.samples} samples. Each integrator gathers samples for the wall time NEE alone needs for ${p.budget}; its mean radiance (the accumulation's sum / count, float32) is compared with the reference's: RMSE over pixels and channels, linear. The clamp caps the luminance of each contribution after the first bounce: it trades bias for the fireflies of paths through the glass and off the mirror.`,
+    '',
+    "| integrator | samples in the time | ms | RMSE | NEE alone's RMSE / this |",
+    '| --- | --- | --- | --- | --- |',
+    ...p.rows.map(
+      (r) => `| ${r.label} | ${r.samples} | ${fmt(r.ms, 0)} | ${exp(r.rmse)} | ${fmt(old.rmse / r.rmse, 2)}× |`,
+    ),
+    '',
+  ];
+}
+
+/** Page load to the first frame, every demo. */
+export function firstFrameSection(rows) {
+  return [
+    '## First frame',
+    '',
+    "Page load to `ready` (the first frame on the canvas) at 640×360: `performance.now()` in the page when `window.raylab.ready` resolves, from the navigation's start, the median of three loads with the browser warm. It includes fetching and parsing the page's modules, compiling the shader (on SwiftShader, in software) and drawing one frame, as a visitor opens the page (a running clock).",
+    '',
+    '| demo | first frame (ms) |',
+    '| --- | --- |',
+    ...rows.map((r) => `| ${r.slug} | ${fmt(r.ms, 0)} |`),
+    '',
+  ];
+}

@@ -1,6 +1,6 @@
 import fragmentShader from './scene.glsl';
 
-// Samples per frame and bounce depth, compile-time (loop bounds). `stage` tells the page
+// Samples per frame, bounce depth, MIS and the firefly clamp, compile-time. `accumulator` tells the page
 // to give the runtime the same samples per frame, so that its sample count stays right.
 const pathQuality = {
   knobs: [
@@ -15,12 +15,23 @@ const pathQuality = {
     },
     { name: 'bounces', label: 'bounce depth', define: 'PATH_MAX_BOUNCES', type: 'int', min: 1, max: 64 },
     { name: 'nee', label: 'next-event estimation', define: 'PATH_NEE', type: 'bool' },
+    { name: 'mis', label: 'MIS of light and BSDF samples', define: 'PATH_MIS', type: 'bool' },
+    {
+      name: 'clamp',
+      label: 'firefly clamp (luminance; 0 off, biased)',
+      define: 'PATH_CLAMP',
+      type: 'float',
+      min: 0,
+      max: 100,
+    },
   ],
   presets: {
-    draft: { spf: 1, bounces: 3, nee: 1 },
-    balanced: { spf: 1, bounces: 8, nee: 1 },
-    high: { spf: 2, bounces: 12, nee: 1 },
-    reference: { spf: 4, bounces: 32, nee: 1 },
+    draft: { spf: 1, bounces: 3, nee: 1, mis: 1, clamp: 0 },
+    balanced: { spf: 1, bounces: 8, nee: 1, mis: 1, clamp: 0 },
+    // More samples a frame converge faster for the same wall time (bench/REPORT.md): the
+    // frame's fixed cost is paid once for all of them. Balanced keeps one, for a light frame.
+    high: { spf: 8, bounces: 12, nee: 1, mis: 1, clamp: 0 },
+    reference: { spf: 16, bounces: 32, nee: 1, mis: 1, clamp: 0 },
   },
   default: 'balanced',
 };

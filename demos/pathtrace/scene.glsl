@@ -1,7 +1,8 @@
 // Path tracing of a Cornell-like box: diffuse white, red and green walls, a mirror sphere and
 // a glass sphere under an area light in the ceiling. Each frame adds PATH_SAMPLES samples per
 // pixel to a float accumulation (the page shows the count); a drag orbits the camera a little
-// and starts over. Next-event estimation samples the light from every diffuse hit.
+// and starts over. Next-event estimation samples the light from every diffuse hit, weighed
+// against the BSDF's own samples of it by multiple importance sampling.
 uniform vec2 resolution;
 uniform vec4 mouse;
 uniform int samples; // samples per pixel accumulated before this frame (the runtime's)
@@ -119,7 +120,13 @@ vec3 sceneSampleLight(vec3 p, vec2 u, out vec3 wi, out float dist, out int light
   return LIGHT_RADIANCE * cosLight * area / (dist * dist);
 }
 
-#pragma glslify: pathTrace = require('../../shaders/path/pathTrace.glsl', intersect = sceneIntersect, material = sceneMaterial, environment = sceneEnvironment, sampleLight = sceneSampleLight)
+// sceneSampleLight's pdf per solid angle of direction wi from p, the quad hit at distance t.
+float sceneLightPdf(vec3 p, vec3 wi, float t, int lightId) {
+  float area = 4.0 * LIGHT_HALF.x * LIGHT_HALF.y;
+  return wi.y <= 0.0 ? 0.0 : t * t / (wi.y * area);
+}
+
+#pragma glslify: pathTrace = require('../../shaders/path/pathTrace.glsl', intersect = sceneIntersect, material = sceneMaterial, environment = sceneEnvironment, sampleLight = sceneSampleLight, lightPdf = sceneLightPdf)
 
 void main() {
   bool touched = any(notEqual(mouse, vec4(0.0)));

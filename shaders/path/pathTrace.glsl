@@ -1,21 +1,24 @@
 /*
-description: Monte Carlo path tracing of one camera ray: diffuse, mirror and glass, next-event estimation
+description: Monte Carlo path tracing of one camera ray: diffuse, mirror and glass, next-event estimation, optional MIS
 use: vec3 pathTrace(vec3 ro, vec3 rd, inout uint rng)
-  with four scene functions bound at require time (intersect = sceneIntersect, ..., ../README.md):
-  float intersect(vec3 ro, vec3 rd, out vec3 n, out int id): nearest t > 0 (or -1), geometric normal
+  bound at require time: float intersect(vec3 ro, vec3 rd, out vec3 n, out int id): nearest t > 0 (or -1), its normal
   void material(int id, vec3 p, out vec3 albedo, out vec3 emission, out int kind): 0 diffuse, 1 mirror, 2 glass
   vec3 environment(vec3 rd): the radiance of rays that escape
   vec3 sampleLight(vec3 p, vec2 u, out vec3 wi, out float dist, out int lightId): radiance / solid-angle pdf
+  float lightPdf(vec3 p, vec3 wi, float t, int lightId), with PATH_MIS: sampleLight's pdf of wi, light at t
 options:
   - PATH_MAX_BOUNCES: 8, bounces before a path is cut
   - PATH_RR_START: 3, bounces before Russian roulette
   - PATH_NEE: 1, next-event estimation (0: plain paths, emission found by chance)
+  - PATH_MIS: 0, with NEE, weigh light and BSDF samples of the sampled light by the power heuristic
+  - PATH_CLAMP: 0.0, luminance cap of each contribution after the first bounce (0: none; biased)
   - PATH_IOR: 1.5, the glass's index of refraction
-exact: unbiased but for the bounce limit (paths longer than PATH_MAX_BOUNCES are cut) and float32 rounding
+exact: unbiased but for the bounce limit (paths longer than PATH_MAX_BOUNCES are cut), PATH_CLAMP and float32
+  rounding
 returns: the radiance estimate of one sample (linear)
 range: |rd| = 1; rng from randomSeed
 source: Kajiya, "The Rendering Equation", SIGGRAPH 1986; Pharr, Jakob and Humphreys, Physically Based Rendering,
-  3rd ed., ch. 14
+  3rd ed., ch. 14; Veach and Guibas, "Optimally Combining Sampling Techniques for Monte Carlo Rendering", 1995
 */
 #pragma glslify: cosineSampleHemisphere = require('./cosineSampleHemisphere.glsl')
 #pragma glslify: random01 = require('./random01.glsl')
@@ -30,15 +33,35 @@ source: Kajiya, "The Rendering Equation", SIGGRAPH 1986; Pharr, Jakob and Humphr
 #ifndef PATH_NEE
 #define PATH_NEE 1
 #endif
+#ifndef PATH_MIS
+#define PATH_MIS 0
+#endif
+#ifndef PATH_CLAMP
+#define PATH_CLAMP 0.0
+#endif
 #ifndef PATH_IOR
 #define PATH_IOR 1.5
 #endif
+
+// The power heuristic's weight of a sample from pdf a against the other technique's pdf b.
+float pathPowerWeight(float a, float b) {
+  return a * a / max(a * a + b * b, 1e-30);
+}
+
+// A contribution, its luminance capped at PATH_CLAMP after the first bounce (fireflies).
+vec3 pathClamp(vec3 c, int bounce) {
+  if (float(PATH_CLAMP) <= 0.0 || bounce < 1) return c;
+  float luminance = dot(c, vec3(0.2126, 0.7152, 0.0722));
+  return luminance > float(PATH_CLAMP) ? c * (float(PATH_CLAMP) / luminance) : c;
+}
 
 vec3 pathTrace(vec3 ro, vec3 rd, inout uint rng) {
   vec3 radiance = vec3(0.0);
   vec3 throughput = vec3(1.0);
   bool countEmission = true; // the camera ray, and every ray after a mirror or glass bounce
   int sampledLight = -1; // the light the last diffuse hit sampled directly
+  float bsdfPdf = 0.0; // the solid-angle pdf of the last diffuse bounce's direction (for MIS)
+  vec3 lastDiffuse = ro;
   for (int bounce = 0; bounce <= PATH_MAX_BOUNCES; bounce++) {
     vec3 n;
     int id;
@@ -54,7 +77,14 @@ vec3 pathTrace(vec3 ro, vec3 rd, inout uint rng) {
     material(id, p, albedo, emission, kind);
     bool front = dot(rd, n) < 0.0;
     vec3 nf = front ? n : -n;
-    if (front && (countEmission || id != sampledLight)) radiance += throughput * emission;
+    if (front && (countEmission || id != sampledLight)) radiance += pathClamp(throughput * emission, bounce);
+#if PATH_NEE && PATH_MIS
+    // The sampled light found again by the BSDF sample: counted, weighed against light sampling.
+    else if (front && id == sampledLight && bsdfPdf > 0.0) {
+      float pdfLight = lightPdf(lastDiffuse, rd, t, id);
+      radiance += pathClamp(throughput * emission * pathPowerWeight(bsdfPdf, max(pdfLight, 0.0)), bounce);
+    }
+#endif
     if (bounce == PATH_MAX_BOUNCES) break;
     float offset = 1e-4 * (1.0 + length(p));
 
@@ -71,7 +101,14 @@ vec3 pathTrace(vec3 ro, vec3 rd, inout uint rng) {
         int sid;
         float ts = intersect(p + nf * offset, wi, sn, sid);
         // Unblocked when nothing lies nearer than the light (the light itself is hit at ~dist).
-        if (ts < 0.0 || ts > dist * (1.0 - 1e-3)) radiance += throughput * albedo * (cosSurface / 3.14159265359) * li;
+        float weight = 1.0;
+#if PATH_MIS
+        // A delta light (pdf < 0) cannot be found by the BSDF: its samples keep weight 1.
+        float pdfLight = lightPdf(p, wi, dist, lightId);
+        if (pdfLight > 0.0) weight = pathPowerWeight(pdfLight, cosSurface / 3.14159265359);
+#endif
+        if (ts < 0.0 || ts > dist * (1.0 - 1e-3))
+          radiance += pathClamp(throughput * albedo * (cosSurface / 3.14159265359) * li * weight, bounce);
       }
       countEmission = false;
 #else
@@ -80,11 +117,14 @@ vec3 pathTrace(vec3 ro, vec3 rd, inout uint rng) {
       rd = cosineSampleHemisphere(nf, vec2(random01(rng), random01(rng)));
       ro = p + nf * offset;
       throughput *= albedo; // (albedo / pi) * cos / (cos / pi)
+      bsdfPdf = max(dot(nf, rd), 0.0) / 3.14159265359;
+      lastDiffuse = p;
     } else if (kind == 1) {
       rd = reflect(rd, nf);
       ro = p + nf * offset;
       throughput *= albedo;
       countEmission = true;
+      bsdfPdf = 0.0;
     } else {
       float eta = front ? 1.0 / float(PATH_IOR) : float(PATH_IOR);
       vec3 refracted = refract(rd, nf, eta);
@@ -100,6 +140,7 @@ vec3 pathTrace(vec3 ro, vec3 rd, inout uint rng) {
       }
       throughput *= albedo;
       countEmission = true;
+      bsdfPdf = 0.0;
     }
 
     if (bounce >= PATH_RR_START) {

@@ -10,7 +10,7 @@ const integrator = (scene) => `
 #pragma glslify: randomSeed = require('../shaders/path/randomSeed.glsl')
 #pragma glslify: random01 = require('../shaders/path/random01.glsl')
 ${scene}
-#pragma glslify: pathTrace = require('../shaders/path/pathTrace.glsl', intersect = sceneIntersect, material = sceneMaterial, environment = sceneEnvironment, sampleLight = sceneSampleLight)
+#pragma glslify: pathTrace = require('../shaders/path/pathTrace.glsl', intersect = sceneIntersect, material = sceneMaterial, environment = sceneEnvironment, sampleLight = sceneSampleLight, lightPdf = sceneLightPdf)
 vec4 kernel(vec4 a, vec4 b, int index) {
   ivec2 pixel = ivec2(index % SIZE, index / SIZE);
   vec2 uv = (vec2(pixel) + 0.5) / float(SIZE) * 2.0 - 1.0;
@@ -31,7 +31,8 @@ vec3 sceneSampleLight(vec3 p, vec2 u, out vec3 wi, out float dist, out int light
   dist = 1.0;
   lightId = -1;
   return vec3(0.0);
-}`;
+}
+float sceneLightPdf(vec3 p, vec3 wi, float t, int lightId) { return -1.0; }`;
 
 // A unit sphere of albedo ALBEDO seen from z = 3 inside a uniform environment ENV.
 const FURNACE = integrator(`
@@ -109,6 +110,7 @@ vec3 sceneSampleLight(vec3 p, vec2 u, out vec3 wi, out float dist, out int light
   wi = d / dist;
   return wi.y > 0.0 ? vec3(20.0) * wi.y / (dist * dist) : vec3(0.0);
 }
+float sceneLightPdf(vec3 p, vec3 wi, float t, int lightId) { return wi.y > 0.0 ? t * t / wi.y : 0.0; } // area 1
 void camera(vec2 uv, out vec3 ro, out vec3 rd) {
   ro = vec3(0.0, 1.5, 5.0);
   rd = normalize(vec3(uv * 0.5, -1.0) + vec3(0.0, -0.1, 0.0));
@@ -227,5 +229,28 @@ describe('path tracing: convergence', () => {
     const correlation = dot(a, b) / Math.sqrt(dot(a, a) * dot(b, b));
     console.log(`noise correlation between frames 0 and 1: ${correlation.toFixed(3)}`);
     expect(Math.abs(correlation)).toBeLessThan(0.2);
+  });
+});
+
+describe('path tracing: multiple importance sampling', () => {
+  it('weighs light and BSDF samples so the lit scene converges to what NEE alone gives, with no more noise', async () => {
+    const size = 24;
+    const rmse = (a, b) => Math.sqrt(a.reduce((sum, v, i) => sum + (v - b[i]) ** 2, 0) / a.length);
+    const reference = new Float64Array(size * size * 3);
+    for (let chunk = 0; chunk < 4; chunk++) {
+      const part = await render(LIT, { size, samples: 512, offset: 3_000_000 + chunk * 512, defines: { PATH_MIS: 0 } });
+      for (let i = 0; i < reference.length; i++) reference[i] += part[i] / 4;
+    }
+    const mis = await render(LIT, { size, samples: 512, offset: 5_000_000, defines: { PATH_MIS: 1 } });
+    const bias = (mean(mis) - mean(reference)) / mean(reference);
+    const [nee64, mis64] = [
+      await render(LIT, { size, samples: 64, defines: { PATH_MIS: 0 } }),
+      await render(LIT, { size, samples: 64, defines: { PATH_MIS: 1 } }),
+    ];
+    console.log(
+      `MIS: mean ${(bias * 100).toFixed(3)}% off NEE's 2048-sample image; RMSE at 64 spp: NEE ${rmse(nee64, reference).toExponential(3)}, MIS ${rmse(mis64, reference).toExponential(3)}`,
+    );
+    expect(Math.abs(bias)).toBeLessThan(0.005);
+    expect(rmse(mis64, reference)).toBeLessThan(rmse(nee64, reference) * 1.05);
   });
 });

@@ -1,0 +1,77 @@
+// The bench's `pathtrace` part: the Cornell box's error at equal time. A reference (the
+// `reference` preset, many samples) is rendered first; then each integrator gathers samples
+// for the same wall time as the old one needs for BUDGET samples, and its mean radiance
+// (the accumulation's sum / count, read as float32) is compared with the reference's: RMSE
+// over pixels and channels, linear. Integrators: NEE alone, one sample a frame (as before
+// MIS), NEE with MIS, MIS with 4 and 16 samples a frame (less per-frame overhead), and that
+// with the firefly clamp at two caps (biased).
+const SIZE = [128, 72];
+
+const VARIANTS = [
+  { id: 'nee', label: 'NEE (before MIS), 1 sample a frame', values: { mis: 0, clamp: 0, spf: 1 } },
+  { id: 'mis', label: 'NEE + MIS (power heuristic), 1 a frame', values: { mis: 1, clamp: 0, spf: 1 } },
+  { id: 'mis-spf4', label: 'MIS, 4 samples a frame', values: { mis: 1, clamp: 0, spf: 4 } },
+  { id: 'mis-spf16', label: 'MIS, 16 samples a frame', values: { mis: 1, clamp: 0, spf: 16 } },
+  { id: 'mis-spf16-clamp-20', label: 'MIS, 16 a frame, clamp 20', values: { mis: 1, clamp: 20, spf: 16 } },
+  { id: 'mis-spf16-clamp-5', label: 'MIS, 16 a frame, clamp 5', values: { mis: 1, clamp: 5, spf: 16 } },
+];
+// The reference: the balanced preset's 8 bounces (so the error is the integrator's noise, and
+// the clamp's bias), MIS, no clamp, many samples, 4 a frame.
+const REFERENCE = { preset: 'balanced', values: { mis: 1, clamp: 0, spf: 4 } };
+
+// In the page: gathers samples (until `count`, or for `ms`), returns the mean radiance and the time.
+async function gather({ preset, values, count, ms }) {
+  const { stage, setQuality } = window.raylab;
+  setQuality({ preset, values });
+  stage.accumulator.target = 1 << 30;
+  stage.invalidate();
+  await stage.nextFrame(); // links, and starts the accumulation over
+  stage.invalidate();
+  const started = performance.now();
+  await stage.nextFrame();
+  while ((count === undefined || stage.samples < count) && (ms === undefined || performance.now() - started < ms))
+    await stage.nextFrame();
+  const elapsed = performance.now() - started;
+  const target = stage.accumulator.targets[1]; // the newest sum (Accumulator.frame rotates them)
+  const sums = new Float32Array(target.width * target.height * 4);
+  stage.renderer.readRenderTargetPixels(target, 0, 0, target.width, target.height, sums);
+  const mean = [];
+  for (let i = 0; i < sums.length; i += 4)
+    for (let c = 0; c < 3; c++) mean.push(sums[i + 3] > 0 ? sums[i + c] / sums[i + 3] : 0);
+  return { mean, samples: stage.samples, ms: elapsed };
+}
+
+const rmse = (a, b) => Math.sqrt(a.reduce((sum, v, i) => sum + (v - b[i]) ** 2, 0) / a.length);
+
+export async function measurePathtrace(bench) {
+  const page = await bench.browser.newPage();
+  await page.setViewport({ width: 1024, height: 768, deviceScaleFactor: 1 });
+  // A running clock (no ?t): the accumulation goes on as long as it is asked to.
+  await page.goto(`${bench.site.url}demos/pathtrace/?size=${SIZE.join('x')}`, { waitUntil: 'load' });
+  await page.evaluate(() => window.raylab.ready);
+  const referenceSamples = bench.quick ? 1024 : 8192;
+  const budget = bench.quick ? 64 : 256;
+  const reference = await page.evaluate(gather, { ...REFERENCE, count: referenceSamples });
+  bench.log(`pathtrace reference: ${reference.samples} samples in ${(reference.ms / 1000).toFixed(1)} s`);
+  const old = await page.evaluate(gather, { preset: 'balanced', values: VARIANTS[0].values, count: budget });
+  const rows = [];
+  for (const variant of VARIANTS) {
+    const run =
+      variant.id === 'nee'
+        ? old
+        : await page.evaluate(gather, { preset: 'balanced', values: variant.values, ms: old.ms });
+    const row = {
+      id: `pathtrace:${variant.id}`,
+      label: variant.label,
+      samples: run.samples,
+      ms: run.ms,
+      rmse: rmse(run.mean, reference.mean),
+    };
+    rows.push(row);
+    bench.log(
+      `pathtrace ${variant.id}: ${run.samples} samples in ${run.ms.toFixed(0)} ms, RMSE ${row.rmse.toExponential(3)}`,
+    );
+  }
+  await page.close();
+  return { size: SIZE, reference: { samples: reference.samples, ms: reference.ms }, budget, rows };
+}
