@@ -16,6 +16,7 @@ import {
   TextureLoader,
 } from 'three';
 import { loadVideo, VideoClock, videoChannel } from './shadertoyVideo.js';
+import { loadVolume, VOLUME_NOISE, volumeNoise } from './shadertoyVolume.js';
 
 /**
  * A Shadertoy program's channel inputs: textures by URL (a `media` base URL or `el.media`
@@ -66,8 +67,9 @@ function applySampler(texture, sampler) {
   texture.magFilter = sampler.filter === 'nearest' || !sampler.filter ? NearestFilter : LinearFilter;
   texture.generateMipmaps = mipmap;
   texture.colorSpace = sampler.srgb ? SRGBColorSpace : NoColorSpace; // sRGB: decoded to linear when sampled
-  // Cubemaps stay clamped and unflipped (Shadertoy takes no repeat for them).
-  if (!texture.isCubeTexture) Object.assign(texture, { wrapS: wrap, wrapT: wrap, flipY: Boolean(sampler.vflip) });
+  // Cubemaps stay clamped and unflipped (Shadertoy takes no repeat for them); volumes wrap in r too.
+  if (texture.isData3DTexture) Object.assign(texture, { wrapS: wrap, wrapT: wrap, wrapR: wrap, flipY: false });
+  else if (!texture.isCubeTexture) Object.assign(texture, { wrapS: wrap, wrapT: wrap, flipY: Boolean(sampler.vflip) });
   texture.needsUpdate = true;
   return texture;
 }
@@ -111,7 +113,7 @@ export class Keyboard {
   }
 }
 
-const LOADED_KINDS = ['texture', 'cubemap', 'video'];
+const LOADED_KINDS = ['texture', 'cubemap', 'video', 'volume'];
 
 const loadImage = (source) => (typeof source === 'string' ? new ImageLoader().loadAsync(source) : source);
 
@@ -184,7 +186,12 @@ export async function loadInputs(program, { media, base, warn }) {
       if (kind === 'cubemap') return loaded.set(key, await loadCube(path, { media, base }).catch(() => null));
       if (kind === 'video')
         return loaded.set(key, await loadVideo(resolvePath(path, { media, base })).catch(() => null));
-      if (NOISE[path] && !Object.hasOwn(media ?? {}, path)) return loaded.set(key, noiseTexture(...NOISE[path]));
+      const given = Object.hasOwn(media ?? {}, path);
+      if (kind === 'volume' && VOLUME_NOISE[path] && !given)
+        return loaded.set(key, volumeNoise(VOLUME_NOISE[path], noiseBytes));
+      if (kind === 'volume')
+        return loaded.set(key, await loadVolume(resolvePath(path, { media, base })).catch(() => null));
+      if (NOISE[path] && !given) return loaded.set(key, noiseTexture(...NOISE[path]));
       loaded.set(key, await load(path).catch(() => null));
     }),
   );
@@ -200,8 +207,8 @@ export async function loadInputs(program, { media, base, warn }) {
     }
     const copy = applySampler(image.clone(), channel.sampler);
     textures.push(copy);
-    const { width = 1, height = 1 } = copy.image ?? {};
-    return { texture: copy, size: [width, height, 1] };
+    const { width = 1, height = 1, depth = 1 } = copy.image ?? {};
+    return { texture: copy, size: [width, height, depth] };
   };
   const dispose = () => {
     textures.forEach((t) => t.dispose());

@@ -441,4 +441,51 @@ describe('Shadertoy details', () => {
     });
     expect(row(0)[0]).toEqual([64, 64, 0]); // a face is 1024², in the pass's iResolution and the reader's iChannelResolution
   });
+
+  it("reads volumes: Shadertoy's 3D noise as a seeded stand-in, and a .bin from el.media texel for texel", async () => {
+    warnings.length = 0;
+    const got = await page.evaluate(async () => {
+      // A 2×2×2 RGBA byte volume in Shadertoy's .bin layout: 20 bytes of header, then the texels.
+      const bin = new ArrayBuffer(20 + 8 * 4);
+      const view = new DataView(bin);
+      view.setUint32(0, 0x4d495458, true);
+      [2, 2, 2].forEach((n, i) => view.setUint32(4 + i * 4, n, true));
+      view.setUint8(16, 4);
+      view.setUint16(18, 0, true);
+      const texels = new Uint8Array(bin, 20);
+      for (let i = 0; i < 32; i++) texels[i] = i * 7;
+      const read = async (code, channel, media) => {
+        const holder = document.createElement('div');
+        holder.innerHTML = `<raylab-scene time="0" style="width:4px;height:2px"><script type="x-shader/x-fragment" data-pass="image" data-channel0="${channel}" data-filter0="nearest">${code}</script></raylab-scene>`;
+        const scene = holder.firstElementChild;
+        scene.media = media;
+        document.body.append(holder);
+        const { errors } = await scene.ready;
+        const pixel = Array.from(
+          scene.shadowRoot.querySelector('canvas').getContext('2d').getImageData(0, 0, 1, 1).data,
+        );
+        holder.remove();
+        return { errors, pixel };
+      };
+      const noise = await read(
+        'void mainImage(out vec4 c, in vec2 f) { float a = texture(iChannel0, vec3(0.3, 0.6, 0.2)).r; float b = texture(iChannel0, vec3(0.7, 0.1, 0.9)).r; c = vec4(a, b, iChannelResolution[0].z / 255.0, 1.0); }',
+        'volume:/media/a/27012b4eadd0c3ce12498b867058e4f717ce79e10a99568cca461682d84a4b04.bin',
+        {},
+      );
+      const file = await read(
+        'void mainImage(out vec4 c, in vec2 f) { c = vec4(texelFetch(iChannel0, ivec3(1, 0, 1), 0).rgb, 1.0); }',
+        'volume:/media/my/volume.bin',
+        { '/media/my/volume.bin': bin },
+      );
+      return { noise, file };
+    });
+    expect(got.noise.errors).toEqual([]);
+    const [a, b, depth] = got.noise.pixel;
+    expect(depth).toBe(32);
+    expect(a).not.toBe(b); // two places, two random values
+    expect(got.file.errors).toEqual([]);
+    // Texel (1, 0, 1) is number 1 + 2 * (0 + 2 * 1) = 5: bytes 20..22 hold 5 * 4 * 7 + 0..2 (times 7).
+    expect(got.file.pixel.slice(0, 3)).toEqual([140, 147, 154]);
+    expect(warnings).toEqual([]);
+  });
 });
