@@ -8,6 +8,7 @@ export const VOLUME_NOISE = {
 };
 
 const FORMATS = { 1: RedFormat, 2: RGFormat, 4: RGBAFormat };
+export const MAX_VOLUME_BYTES = 64 * 1024 * 1024;
 
 /** A 32³ stand-in of `channels` channels from seeded bytes (`noiseBytes(count, seed)`). */
 export function volumeNoise(channels, noiseBytes) {
@@ -29,9 +30,10 @@ export function parseVolume(buffer) {
   const format = view.getUint16(18, true);
   if (![1, 2, 3, 4].includes(channels) || ![0, 10].includes(format)) throw new Error('not a volume: bad header');
   const texels = width * height * depth;
-  if (!(texels > 0 && texels <= 256 ** 3)) throw new Error(`a volume of ${width}×${height}×${depth} is refused`);
   const Typed = format === 10 ? Float32Array : Uint8Array;
   const bytes = texels * channels * Typed.BYTES_PER_ELEMENT;
+  // At most 64 MiB of texels (Shadertoy's own volumes are 32³).
+  if (!(texels > 0 && bytes <= MAX_VOLUME_BYTES)) throw new Error(`a volume of ${width}×${height}×${depth} is refused`);
   if (buffer.byteLength < 20 + bytes) throw new Error('not a volume: the texels are cut short');
   let data = new Typed(buffer.slice(20, 20 + bytes));
   let stored = channels;

@@ -88,8 +88,8 @@ export class Exporter {
     if (problem) throw new RangeError(`cannot export ${problem}`);
     const gl = this.renderer.getContext();
     if (gl.isContextLost()) throw new Error('the WebGL context is lost');
-    const side = Math.max(16, Math.min(tile, maxSide(gl)));
-    const samples = Math.max(1, Math.min(4096, Math.round(spp)));
+    const side = Math.max(16, Math.min(Number.isFinite(tile) ? Math.round(tile) : EXPORT_TILE, maxSide(gl)));
+    const samples = Number.isFinite(spp) ? Math.max(1, Math.min(4096, Math.round(spp))) : 1;
     if (!this.pass) this.link();
     const image = new ImageData(width, height);
     const tiles = [];
