@@ -22,6 +22,7 @@ import {
   pathtraceSection,
   multipassSection,
   presets,
+  refineSection,
 } from './sections.js';
 
 export { checkResults, costBreakdown, pareto, rowById } from './rows.js';
@@ -45,6 +46,7 @@ export function writeReport(results, dir, name = 'REPORT.md') {
   if (results.extra.export) out.push(...exportSection(results.extra.export));
   if (results.extra.pathtrace) out.push(...pathtraceSection(results.extra.pathtrace));
   if (results.extra.firstframe) out.push(...firstFrameSection(results.extra.firstframe));
+  if (results.extra.refine) out.push(...refineSection(results.extra.refine));
   fs.writeFileSync(path.join(dir, name), out.join('\n') + '\n');
 }
 

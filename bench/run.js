@@ -14,6 +14,7 @@ import { measureMultipass } from './part-multipass.js';
 import { measureExport } from './part-export.js';
 import { measurePathtrace } from './part-pathtrace.js';
 import { measureFirstFrame } from './part-firstframe.js';
+import { measureRefine } from './part-refine.js';
 import { ALL_DEMOS, SWEEP_DEMOS, sweepValues } from './plan.js';
 import { checkResults, writeReport } from './report.js';
 
@@ -89,6 +90,7 @@ try {
   if (part('export')) results.extra.export = await measureExport(bench);
   if (part('pathtrace')) results.extra.pathtrace = await measurePathtrace(bench);
   if (part('firstframe')) results.extra.firstframe = await measureFirstFrame(bench);
+  if (part('refine')) results.extra.refine = await measureRefine(bench);
 } finally {
   await browser.close();
   await site.close();

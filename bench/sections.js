@@ -202,3 +202,19 @@ export function firstFrameSection(rows) {
     '',
   ];
 }
+
+/** Progressive refinement against a fixed 4 samples every frame. */
+export function refineSection(byDemo) {
+  const out = [
+    '## Progressive refinement',
+    '',
+    "A still scene refines while idle (src/runtime/Refiner): a sample at the pixel centres, then one jittered sample a frame. Each row is the canvas after N samples, timed from the change that started it, against a 64-sample supersampled reference (the export of 64 samples); beside it, the way of a fixed supersampling: 4 samples every frame (the export of 4, timed). RMSE over 8-bit pixels (0..1), at the bench's size, the balanced preset.",
+    '',
+  ];
+  for (const [slug, r] of Object.entries(byDemo)) {
+    out.push(`### ${slug}`, '', '| samples | ms from the change | RMSE |', '| --- | --- | --- |');
+    for (const row of r.rows) out.push(`| ${row.samples} (refined) | ${fmt(row.ms, 0)} | ${exp(row.rmse)} |`);
+    out.push(`| 4 every frame | ${fmt(r.fixed.ms, 0)} a frame | ${exp(r.fixed.rmse)} |`, '');
+  }
+  return out;
+}

@@ -190,6 +190,10 @@ export declare class RaylabScene extends HTMLElement {
   get mode(): string | null;
   set mode(value: 'shadertoy' | 'raylab' | null | undefined);
 
+  /** The `refine` attribute: 'off' keeps a still scene at one sample a pixel when idle (default: it refines to 16). */
+  get refine(): string | null;
+  set refine(value: 'off' | 'on' | null | undefined);
+
   /** The `quality` attribute: a preset of the scene's knobs. */
   get quality(): string | null;
   set quality(value: string | null | undefined);

@@ -35,6 +35,7 @@ export class RaylabScene extends Base {
     'mouse',
     'spp',
     'dpr',
+    'refine',
   ];
 
   constructor() {
@@ -141,7 +142,7 @@ export class RaylabScene extends Base {
 
   attributeChangedCallback(name, previous, value) {
     if (!this.connected || previous === value) return;
-    if (['demo', 'src', 'shadertoy', 'media', 'mode'].includes(name)) this.load();
+    if (['demo', 'src', 'shadertoy', 'media', 'mode', 'refine'].includes(name)) this.load();
     else if (!this.stage) return;
     else if (name === 'quality') {
       this.renewReady();
@@ -235,6 +236,7 @@ export class RaylabScene extends Base {
     }
     const spp = parseCapture('spp', this.getAttribute('spp'));
     if (this.stage.accumulator) this.stage.accumulator.target = spp;
+    if (this.stage.refiner) this.stage.refiner.target = spp;
     this.awaitSamples = spp;
     this.updatePlaying();
   }
@@ -315,7 +317,7 @@ export class RaylabScene extends Base {
 
 // Properties mirror the attributes (`el.demo = 'csg'`, `el.time = 1.5`, `el.mouse = [0.5, 0.5]`).
 mirrorAttributes(RaylabScene.prototype, {
-  text: ['demo', 'src', 'mode', 'quality', 'mouse'],
+  text: ['demo', 'src', 'mode', 'quality', 'mouse', 'refine'],
   numbers: ['time', 'frame', 'spp', 'dpr'],
 });
 defineSourceProperties(RaylabScene.prototype);

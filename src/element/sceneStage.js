@@ -30,6 +30,7 @@ export function createStage(element, scene, renderer) {
     accumulate: scene.accumulate ?? null,
     builtins: toy?.builtins ?? {},
     maxPixelRatio: parseDpr(element.getAttribute('dpr')),
+    refine: element.getAttribute('refine') !== 'off', // a still scene gathers jittered samples when idle
     output: new SharedOutput(element.canvas, renderer),
     onErrors: (errors) => element.showErrors(errors),
   });

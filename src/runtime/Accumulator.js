@@ -126,6 +126,14 @@ export class Accumulator {
     this.samples += this.samplesPerFrame;
   }
 
+  /** Shows the sum again (a frame asked for with nothing new to add). */
+  show(output = null) {
+    this.mesh.material = this.displayMaterial;
+    this.displayMaterial.uniforms.accumulation.value = this.targets[1].texture;
+    this.renderer.setRenderTarget(output);
+    this.renderer.render(this.scene, CAMERA);
+  }
+
   dispose() {
     for (const target of this.targets) target.dispose();
     this.accumulateMaterial.dispose();

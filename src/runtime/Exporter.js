@@ -27,12 +27,15 @@ export function offsetSource(source) {
   return lines.join('\n');
 }
 
-/** Sample k of n: the pixel centre for one sample, else the R2 sequence over the pixel. */
-export function jitter(k, n) {
-  if (n <= 1) return [0, 0];
+/**
+ * Sample k's offset in the pixel: the centre first, then the R2 sequence, so n samples are the
+ * same wherever n is taken (an export of n samples, a refined canvas after n).
+ */
+export function jitter(k) {
+  if (k === 0) return [0, 0];
   const g = 1.324717957244746; // the plastic number: R2's generator
   const fract = (x) => x - Math.floor(x);
-  return [fract(0.5 + (k + 1) / g) - 0.5, fract(0.5 + (k + 1) / (g * g)) - 0.5];
+  return [fract(0.5 + k / g) - 0.5, fract(0.5 + k / (g * g)) - 0.5];
 }
 
 /** Why a size cannot be exported, or null. */
@@ -171,7 +174,7 @@ export class Exporter {
     const read = new Float32Array(w * h * 4);
     targets.floats.setSize(w, h);
     for (let k = 0; k < samples; k++) {
-      const [jx, jy] = jitter(k, samples);
+      const [jx, jy] = jitter(k);
       offset.value = [x + jx, y + jy];
       this.pass.draw(renderer, targets.floats);
       renderer.readRenderTargetPixels(targets.floats, 0, 0, w, h, read);

@@ -6,6 +6,7 @@ import { FrameTimer } from './FrameTimer.js';
 import { bufferSizeFor, pixelBudget } from './limits.js';
 import { CanvasOutput } from './outputs.js';
 import { Pass } from './Pass.js';
+import { Refiner } from './Refiner.js';
 import { quadGeometry } from './quad.js';
 import { Scheduler } from './Scheduler.js';
 import { errorWithoutPlace } from './shaderErrors.js';
@@ -41,6 +42,7 @@ export class Stage {
     this.pass = new Pass({ quad: this.quad, uniforms: this.builtins.uniforms(uniforms), defines, glslVersion });
     this.timer = this.makeTimer();
     this.accumulator = accumulate ? new Accumulator(this.renderer, this.quad, accumulate) : null;
+    this.refiner = options.refine ? new Refiner(this) : null; // a still scene gathers jittered samples when idle
     const onFrame = this.output.drawnByOwner ? null : () => this.needsFrame() && this.draw();
     this.scheduler = new Scheduler(canvas, { visible: this.output.startsVisible, onFrame });
     this.uniforms = this.pass.uniforms;
@@ -100,6 +102,7 @@ export class Stage {
   restore() {
     this.timer = this.makeTimer();
     this.accumulator?.reset();
+    this.refiner?.restore();
     this.prepasses?.restore();
     this.linked(this.pass.relink(this.renderer));
     this.invalidate();
@@ -126,17 +129,18 @@ export class Stage {
 
   /** Samples per pixel accumulated so far (0 without accumulation). */
   get samples() {
-    return this.accumulator?.samples ?? 0;
+    return this.accumulator?.samples ?? (this.refiner?.active ? this.refiner.samples : 0);
   }
 
   /** True while an accumulating scene has fewer samples than it aims for (Accumulator.goal). */
   get converging() {
+    if (this.refiner?.active) return this.refiner.samples < this.targetSamples;
     return this.accumulator !== null && this.pass.source !== null && this.accumulator.samples < this.targetSamples;
   }
 
   /** Samples an accumulating scene gathers (Accumulator.goal; its `target` sets them). */
   get targetSamples() {
-    return this.accumulator?.goal(this.clock.frozen) ?? 0;
+    return this.accumulator?.goal(this.clock.frozen) ?? this.refiner?.goal(this.clock.frozen) ?? 0;
   }
 
   /** Pins time and the frame number (0 unless given): the capture contract's ?t= and ?frame=. */
@@ -194,7 +198,10 @@ export class Stage {
   /** The frame's size in pixels: the canvas's CSS size at the capped pixel ratio and render scale, within the caps. */
   bufferSize() {
     const ratio = Math.min(window.devicePixelRatio || 1, this.maxPixelRatio) * this.resolutionScale;
-    const floatBytes = (this.accumulator?.bytesPerPixel ?? 0) + (this.prepasses?.bytesPerPixel ?? 0);
+    const floatBytes =
+      (this.accumulator?.bytesPerPixel ?? 0) +
+      (this.prepasses?.bytesPerPixel ?? 0) +
+      (this.refiner?.bytesPerPixel ?? 0);
     const fixed = this.prepasses?.fixedBytes ?? 0;
     return bufferSizeFor(this.canvas, this.renderer.getContext(), ratio, pixelBudget(floatBytes, fixed));
   }
@@ -237,10 +244,21 @@ export class Stage {
     if (!this.pass.material) return;
     const { width, height } = this.canvas;
     this.prepasses?.draw(this.renderer, { width, height, frozen: this.clock.frozen, changed });
-    if (!this.accumulator) return this.pass.draw(this.renderer, null);
+    if (!this.accumulator) return this.drawStill(changed, width, height);
     if (changed || (this.animated && !this.clock.frozen)) this.accumulator.reset();
     this.uniforms.samples.value = this.accumulator.samples;
     this.accumulator.frame(width, height, (target) => this.pass.draw(this.renderer, target));
+  }
+
+  /** A frame of a scene without Monte Carlo accumulation: the pass, or a refinement sample while idle. */
+  drawStill(changed, width, height) {
+    const refiner = this.refiner?.active ? this.refiner : null;
+    if (refiner && !changed && refiner.samples >= 1) {
+      if (refiner.samples < this.targetSamples) return refiner.frame(width, height);
+      if (refiner.accumulator?.samples > 0) return refiner.accumulator.show(); // refined already
+    }
+    refiner?.reset();
+    return this.pass.draw(this.renderer, null);
   }
 
   /**
@@ -277,6 +295,7 @@ export class Stage {
     this.renderer.domElement.removeEventListener('webglcontextrestored', this.onContextRestored);
     this.timer.dispose();
     this.accumulator?.dispose();
+    this.refiner?.dispose();
     this.quad.dispose();
     this.pass.dispose();
     this.prepasses?.dispose();

@@ -31,7 +31,8 @@ export function runDemo(demo) {
   const source = new DemoSource(demo, search);
   let stage;
   try {
-    stage = new Stage(canvas, { ...source.stageOptions(), onErrors: showErrors });
+    // ?refine=0: a still scene stays at one sample a pixel when idle.
+    stage = new Stage(canvas, { ...source.stageOptions(), refine: search.get('refine') !== '0', onErrors: showErrors });
   } catch (error) {
     canvas.replaceWith(fallback());
     errors.push(errorWithoutPlace(`WebGL2 unavailable: ${error.message}`));
@@ -53,6 +54,7 @@ export function runDemo(demo) {
   addPanels({ demo, stage, source, search, capture });
   if (params.t !== null || params.frame !== null) stage.freeze(params.t ?? 0, params.frame ?? 0);
   if (stage.accumulator) showSamples(stage, capture, params.spp);
+  else if (stage.refiner) stage.refiner.target = params.spp;
   whenDrawn(stage, params.spp).then((frame) => resolveReady({ ...frame, errors }));
   stage.start();
   // Dev server: the glslify plugin sends each rebuilt bundle with the text it replaces.

@@ -109,21 +109,53 @@ describe('a scene draws only what it requires', () => {
     await page.mouse.up();
   };
 
-  it('a scene that does not read time draws once, then again only on input it reads', async () => {
+  it('a scene that does not read time draws once, refines to 16 samples a pixel, rests, and starts over on input it reads', async () => {
     const shot = await capturePage(browser, `${siteUrl}${demoPath('csg')}?size=160x90`, { keepOpen: true });
     const { page } = shot;
-    expect(await framesAfter(page, 1500)).toBe(1);
+    expect(await framesAfter(page, 1000)).toBe(16); // the first frame, then 15 jittered samples
+    expect(await page.evaluate(() => window.raylab.stage.samples)).toBe(16);
     await drag(page);
-    const afterInput = await framesAfter(page, 300);
-    expect(afterInput).toBeGreaterThan(1);
-    expect(await framesAfter(page, 1000)).toBe(afterInput);
+    const afterInput = await framesAfter(page, 1000);
+    expect(afterInput).toBeGreaterThan(16 + 15);
+    expect(await framesAfter(page, 500)).toBe(afterInput);
     await page.close();
 
     // The bare-bones sphere reads neither time nor mouse: a drag changes nothing, so no frame.
     const sphere = await capturePage(browser, `${siteUrl}${demoPath('sphere')}?size=160x90`, { keepOpen: true });
+    const rested = await framesAfter(sphere.page, 700);
     await drag(sphere.page);
-    expect(await framesAfter(sphere.page, 500)).toBe(1);
+    expect(await framesAfter(sphere.page, 300)).toBe(rested);
     await sphere.page.close();
+
+    // ?refine=0: one frame, then rest.
+    const plain = await capturePage(browser, `${siteUrl}${demoPath('csg')}?size=160x90&refine=0`, { keepOpen: true });
+    expect(await framesAfter(plain.page, 600)).toBe(1);
+    await plain.page.close();
+  });
+
+  it('?spp=N refines a still scene to N samples a pixel: the canvas is the export of N samples', async () => {
+    const url = `${siteUrl}${demoPath('primitives')}?t=1&size=160x90&mouse=0.6,0.5&spp=8`;
+    const shot = await capturePage(browser, url, { keepOpen: true });
+    expect(shot.ready).toMatchObject({ samples: 8, errors: [] });
+    const exported = await shot.page.evaluate(async () => {
+      const exporter = await window.raylab.exporter();
+      const blob = await exporter.snapshot(window.raylab.stage, { spp: 8 });
+      const bitmap = await createImageBitmap(blob);
+      const context = Object.assign(document.createElement('canvas'), { width: 160, height: 90 }).getContext('2d');
+      context.drawImage(bitmap, 0, 0);
+      return Array.from(context.getImageData(0, 0, 160, 90).data);
+    });
+    await shot.page.close();
+    // The same samples (the pixel centre, then R2), summed on the GPU here and on the CPU there.
+    let worst = 0;
+    for (let i = 0; i < exported.length; i += 4)
+      for (let c = 0; c < 3; c++) worst = Math.max(worst, Math.abs(exported[i + c] - shot.png.data[i + c]));
+    expect(worst).toBeLessThanOrEqual(1);
+    // And it is not the one-sample image: edges are antialiased.
+    const single = await capturePage(browser, url.replace('&spp=8', ''));
+    let changed = 0;
+    for (let i = 0; i < single.png.data.length; i++) if (single.png.data[i] !== shot.png.data[i]) changed++;
+    expect(changed).toBeGreaterThan(200);
   });
 
   it('a scene that reads time keeps drawing while on screen, and a frozen clock stops it', async () => {
