@@ -2,6 +2,18 @@ import { PNG } from 'pngjs';
 
 export { KEEP_OPEN_URL, launch, launchBrowser, startBrowser } from './browser.js';
 
+/** What a page says as it runs: console errors and page errors (`problems`), console warnings. */
+export function watchPage(page) {
+  const problems = [];
+  const warnings = [];
+  page.on('console', (message) => {
+    if (message.type() === 'error') problems.push(`console error: ${message.text()}`);
+    if (message.type() === 'warn' || message.type() === 'warning') warnings.push(message.text());
+  });
+  page.on('pageerror', (error) => problems.push(`page error: ${error.message}`));
+  return { problems, warnings };
+}
+
 /**
  * Opens a page through the capture contract and waits for `window.raylab.ready` (a raylab
  * demo page), else for every <raylab-scene>'s `ready` (any page that embeds the element).
@@ -11,13 +23,7 @@ export { KEEP_OPEN_URL, launch, launchBrowser, startBrowser } from './browser.js
  */
 export async function capturePage(browser, url, { keepOpen = false, timeout = 60_000 } = {}) {
   const page = await browser.newPage();
-  const problems = [];
-  const warnings = [];
-  page.on('console', (message) => {
-    if (message.type() === 'error') problems.push(`console error: ${message.text()}`);
-    if (message.type() === 'warn' || message.type() === 'warning') warnings.push(message.text());
-  });
-  page.on('pageerror', (error) => problems.push(`page error: ${error.message}`));
+  const { problems, warnings } = watchPage(page);
   page.on('requestfailed', (request) => problems.push(`request failed: ${request.url()}`));
   await page.setViewport({ width: 1024, height: 768, deviceScaleFactor: 1 });
   await page.goto(url, { waitUntil: 'load', timeout });

@@ -5,6 +5,7 @@ import { PNG } from 'pngjs';
 import { bundleGlsl } from '../glsl/bundle.js';
 import { readShadertoy } from './shadertoy.js';
 import { serveFolder } from './serve.js';
+import { watchPage } from './capture.js';
 
 const here = path.dirname(fileURLToPath(import.meta.url));
 
@@ -79,13 +80,7 @@ export async function openScene(browser, scene, options = {}) {
   const { size = [320, 180], timeout = 120_000 } = options;
   const source = options.demo ? { demo: options.demo, quality: options.quality ?? null } : readScene(scene, options);
   const page = await browser.newPage();
-  const problems = [];
-  const warnings = [];
-  page.on('console', (m) => {
-    if (m.type() === 'error') problems.push(`console error: ${m.text()}`);
-    if (m.type() === 'warn' || m.type() === 'warning') warnings.push(m.text());
-  });
-  page.on('pageerror', (e) => problems.push(`page error: ${e.message}`));
+  const { problems, warnings } = watchPage(page);
   page.setDefaultTimeout(timeout);
   try {
     await page.setViewport({ width: size[0] + 16, height: size[1] + 16, deviceScaleFactor: 1 });
