@@ -4,6 +4,7 @@ import { rebuildScene } from '../scene/quality.js';
 import { createStage, qualityState } from './sceneStage.js';
 import { sharedContext } from './SharedContext.js';
 import { defineSourceProperties, resolveScene } from './sceneSource.js';
+import { defineExportMethods } from './exportMethods.js';
 import { attachParts, showStatus } from './parts.js';
 import { CustomUniforms } from './customUniforms.js';
 import { adoptEarlyProperties, mirrorAttributes, parseCapture, parseDpr } from './attributes.js';
@@ -85,31 +86,6 @@ export class RaylabScene extends Base {
   }
 
   /** Frames drawn, frame time, size: as window.raylab.stats() on a demo page. */
-  /**
-   * A PNG of the scene at any size (in tiles past the device's limits), `spp` samples a
-   * pixel. @param {{ width?: number, height?: number, spp?: number, time?: number,
-   * signal?: AbortSignal, onProgress?: (done: number, total: number) => void }} [options]
-   * @returns {Promise<Blob>}
-   */
-  async snapshot(options = {}) {
-    const { snapshot } = await import('../export/index.js');
-    if (!this.stage) throw new Error('raylab-scene: no scene to export yet (await el.ready)');
-    return snapshot(this.stage, options);
-  }
-
-  /**
-   * A video (WebM, MP4) or GIF of exact frames: the clock steps 1/fps a frame.
-   * @param {{ fps?: number, duration?: number, start?: number, width?: number, height?: number,
-   *   format?: 'webm'|'mp4'|'gif', spp?: number, signal?: AbortSignal,
-   *   onProgress?: (done: number, total: number) => void }} [options]
-   * @returns {Promise<Blob>}
-   */
-  async record(options = {}) {
-    const { record } = await import('../export/index.js');
-    if (!this.stage) throw new Error('raylab-scene: no scene to export yet (await el.ready)');
-    return record(this.stage, options);
-  }
-
   stats() {
     return this.stage ? this.stage.stats() : null;
   }
@@ -321,3 +297,4 @@ mirrorAttributes(RaylabScene.prototype, {
   numbers: ['time', 'frame', 'spp', 'dpr'],
 });
 defineSourceProperties(RaylabScene.prototype);
+defineExportMethods(RaylabScene.prototype);

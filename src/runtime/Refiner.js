@@ -67,6 +67,24 @@ export class Refiner {
     return this.linkedFrom !== null;
   }
 
+  /**
+   * A still scene's frame: while idle and short of the goal, one more sample; past it, the
+   * mean shown again; after a change or input, nothing (the caller draws the pass, sample 0).
+   * @returns {boolean} whether it drew
+   */
+  draw(changed, width, height) {
+    if (!this.active) return false;
+    if (!changed && this.samples >= 1) {
+      if (this.samples < this.stage.targetSamples) this.frame(width, height);
+      else if (this.accumulator?.samples > 0)
+        this.accumulator.show(); // refined already
+      else return false;
+      return true;
+    }
+    this.reset();
+    return false;
+  }
+
   /** One more sample, and the mean on the output. */
   frame(width, height) {
     const { stage } = this;

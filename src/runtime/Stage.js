@@ -244,21 +244,10 @@ export class Stage {
     if (!this.pass.material) return;
     const { width, height } = this.canvas;
     this.prepasses?.draw(this.renderer, { width, height, frozen: this.clock.frozen, changed });
-    if (!this.accumulator) return this.drawStill(changed, width, height);
+    if (!this.accumulator) return this.refiner?.draw(changed, width, height) || this.pass.draw(this.renderer, null);
     if (changed || (this.animated && !this.clock.frozen)) this.accumulator.reset();
     this.uniforms.samples.value = this.accumulator.samples;
     this.accumulator.frame(width, height, (target) => this.pass.draw(this.renderer, target));
-  }
-
-  /** A frame of a scene without Monte Carlo accumulation: the pass, or a refinement sample while idle. */
-  drawStill(changed, width, height) {
-    const refiner = this.refiner?.active ? this.refiner : null;
-    if (refiner && !changed && refiner.samples >= 1) {
-      if (refiner.samples < this.targetSamples) return refiner.frame(width, height);
-      if (refiner.accumulator?.samples > 0) return refiner.accumulator.show(); // refined already
-    }
-    refiner?.reset();
-    return this.pass.draw(this.renderer, null);
   }
 
   /**
