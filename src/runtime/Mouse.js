@@ -12,6 +12,7 @@ export class Mouse {
     this.position = [0, 0];
     this.press = [0, 0];
     this.down = false;
+    this.dragging = false; // a real pointer held down (not the capture contract's held mouse)
     this.clickPending = false;
     this.touched = false;
     this.onChange = () => {};
@@ -59,6 +60,7 @@ export class Mouse {
       this.position = toUnit(event);
       this.press = [...this.position];
       this.down = true;
+      this.dragging = true;
       this.clickPending = true;
       this.touched = true;
       this.onChange();
@@ -71,6 +73,7 @@ export class Mouse {
     const onUp = () => {
       if (!this.down) return;
       this.down = false;
+      this.dragging = false;
       this.onChange();
     };
     this.handlers = { pointerdown: onDown, pointermove: onMove, pointerup: onUp, pointercancel: onUp };

@@ -6,7 +6,7 @@ import { FrameTimer } from './FrameTimer.js';
 import { bufferSizeFor, pixelBudget } from './limits.js';
 import { CanvasOutput } from './outputs.js';
 import { Pass } from './Pass.js';
-import { Refiner } from './Refiner.js';
+import { DRAFT_SCALE, Refiner } from './Refiner.js';
 import { quadGeometry } from './quad.js';
 import { Scheduler } from './Scheduler.js';
 import { errorWithoutPlace } from './shaderErrors.js';
@@ -54,7 +54,11 @@ export class Stage {
   }
 
   watchInput() {
-    this.mouse.onChange = () => this.pass.reads(this.builtins.mouseNames) && this.scheduler.request('input');
+    this.mouse.onChange = () => {
+      if (!this.pass.reads(this.builtins.mouseNames)) return;
+      // A refined scene drafts at a quarter of the pixels while dragged, and is drawn whole on release.
+      this.scheduler.request(this.refiner && !this.mouse.dragging && this.drafted ? 'changed' : 'input');
+    };
     this.mouse.attach(this.canvas);
     this.resizeObserver = new ResizeObserver(() => {
       const [width, height] = this.bufferSize();
@@ -197,7 +201,9 @@ export class Stage {
 
   /** The frame's size in pixels: the canvas's CSS size at the capped pixel ratio and render scale, within the caps. */
   bufferSize() {
-    const ratio = Math.min(window.devicePixelRatio || 1, this.maxPixelRatio) * this.resolutionScale;
+    this.drafted = Boolean(this.refiner?.active && this.mouse.dragging && this.pass.reads(this.builtins.mouseNames));
+    const draft = this.drafted ? DRAFT_SCALE : 1;
+    const ratio = Math.min(window.devicePixelRatio || 1, this.maxPixelRatio) * this.resolutionScale * draft;
     const floatBytes =
       (this.accumulator?.bytesPerPixel ?? 0) +
       (this.prepasses?.bytesPerPixel ?? 0) +

@@ -133,6 +133,23 @@ describe('a scene draws only what it requires', () => {
     await plain.page.close();
   });
 
+  it('a refined scene drafts at a quarter of the pixels while dragged, and is drawn whole on release', async () => {
+    const shot = await capturePage(browser, `${siteUrl}${demoPath('csg')}?size=160x90`, { keepOpen: true });
+    const { page } = shot;
+    const size = () => page.evaluate(() => [window.raylab.stage.canvas.width, window.raylab.stage.samples]);
+    await page.mouse.move(80, 45);
+    await page.mouse.down();
+    await page.mouse.move(100, 50);
+    await new Promise((r) => setTimeout(r, 200));
+    const [dragged] = await size();
+    await page.mouse.up();
+    await new Promise((r) => setTimeout(r, 1000));
+    const [released, samples] = await size();
+    await page.close();
+    expect(dragged).toBe(80);
+    expect([released, samples]).toEqual([160, 16]);
+  });
+
   it('?spp=N refines a still scene to N samples a pixel: the canvas is the export of N samples', async () => {
     const url = `${siteUrl}${demoPath('primitives')}?t=1&size=160x90&mouse=0.6,0.5&spp=8`;
     const shot = await capturePage(browser, url, { keepOpen: true });

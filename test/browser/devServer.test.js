@@ -36,7 +36,8 @@ beforeAll(async () => {
   fs.writeFileSync(path.join(dir, 'index.html'), shell);
   server = await createServer({ root: ROOT, logLevel: 'silent', server: { host: '127.0.0.1', port: 0 } });
   await server.listen();
-  url = `http://127.0.0.1:${server.httpServer.address().port}/${path.relative(ROOT, dir)}/?size=160x90`;
+  // refine=0: the pixels compared before and after are one sample each, not a refinement under way.
+  url = `http://127.0.0.1:${server.httpServer.address().port}/${path.relative(ROOT, dir)}/?size=160x90&refine=0`;
   browser = await launchBrowser();
 });
 
