@@ -54,7 +54,49 @@ async function refineRun(counts) {
     const pixels = await done;
     rows.push({ samples: count, ms: performance.now() - started, rmse: rmse(pixels, reference) });
   }
-  return { rows, fixed: { samples: 4, ms: fixed.ms, rmse: rmse(fixed.pixels, reference) } };
+  const atFixed = await refineFor(fixed.ms);
+  return {
+    rows,
+    fixed: { samples: 4, ms: fixed.ms, rmse: rmse(fixed.pixels, reference) },
+    atFixed: { ...atFixed, rmse: rmse(atFixed.pixels, reference), pixels: undefined },
+    drag: dragCost(),
+  };
+
+  // The canvas once `ms` have passed since a change, refining towards 64 samples.
+  function refineFor(ms) {
+    stage.refiner.target = 64;
+    return new Promise((resolve) => {
+      const started = performance.now();
+      const listener = ({ samples }) => {
+        if (performance.now() - started < ms) return;
+        stage.drawListeners.delete(listener);
+        resolve({ samples, ms: performance.now() - started, pixels: canvasPixels() });
+      };
+      stage.drawListeners.add(listener);
+      stage.invalidate();
+    });
+  }
+
+  // Median ms of a frame drawn for a change and waited for (1-pixel read): while a pointer
+  // drags the scene (Mouse.dragging held), and still (the first sample of a refinement).
+  // Drawn in alternating blocks of 4 (the first of each, which resizes, not counted).
+  function dragCost() {
+    const times = { dragging: [], still: [] };
+    for (let block = 0; block < 12; block++) {
+      const dragging = block % 2 === 0;
+      stage.mouse.dragging = dragging;
+      for (let i = 0; i < 4; i++) {
+        const started = performance.now();
+        stage.invalidate();
+        stage.draw();
+        gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, new Uint8Array(4));
+        if (i > 0) times[dragging ? 'dragging' : 'still'].push(performance.now() - started);
+      }
+    }
+    stage.mouse.dragging = false;
+    const median = (a) => a.sort((x, y) => x - y)[a.length >> 1];
+    return { dragging: median(times.dragging), still: median(times.still) };
+  }
 }
 
 export async function measureRefine(bench) {
@@ -69,9 +111,12 @@ export async function measureRefine(bench) {
     out[slug] = await page.evaluate(refineRun, COUNTS);
     for (const r of out[slug].rows)
       bench.log(`refine ${slug}: ${r.samples} samples in ${r.ms.toFixed(0)} ms, RMSE ${r.rmse.toExponential(2)}`);
+    const { fixed, atFixed, drag } = out[slug];
     bench.log(
-      `refine ${slug}: 4 samples every frame, one frame ${out[slug].fixed.ms.toFixed(0)} ms, RMSE ${out[slug].fixed.rmse.toExponential(2)}`,
+      `refine ${slug}: 4 samples every frame, one frame ${fixed.ms.toFixed(0)} ms, RMSE ${fixed.rmse.toExponential(2)}`,
     );
+    bench.log(`refine ${slug}: in that time ${atFixed.samples} samples, RMSE ${atFixed.rmse.toExponential(2)}`);
+    bench.log(`refine ${slug}: a frame dragging ${drag.dragging.toFixed(1)} ms, still ${drag.still.toFixed(1)} ms`);
     await page.close();
   }
   return out;

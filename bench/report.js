@@ -23,6 +23,7 @@ import {
   multipassSection,
   presets,
   refineSection,
+  elementSection,
 } from './sections.js';
 
 export { checkResults, costBreakdown, pareto, rowById } from './rows.js';
@@ -47,6 +48,7 @@ export function writeReport(results, dir, name = 'REPORT.md') {
   if (results.extra.pathtrace) out.push(...pathtraceSection(results.extra.pathtrace));
   if (results.extra.firstframe) out.push(...firstFrameSection(results.extra.firstframe));
   if (results.extra.refine) out.push(...refineSection(results.extra.refine));
+  if (results.extra.element) out.push(...elementSection(results.extra.element));
   fs.writeFileSync(path.join(dir, name), out.join('\n') + '\n');
 }
 

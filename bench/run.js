@@ -15,6 +15,7 @@ import { measureExport } from './part-export.js';
 import { measurePathtrace } from './part-pathtrace.js';
 import { measureFirstFrame } from './part-firstframe.js';
 import { measureRefine } from './part-refine.js';
+import { measureElement } from './part-element.js';
 import { ALL_DEMOS, SWEEP_DEMOS, sweepValues } from './plan.js';
 import { checkResults, writeReport } from './report.js';
 
@@ -91,6 +92,7 @@ try {
   if (part('pathtrace')) results.extra.pathtrace = await measurePathtrace(bench);
   if (part('firstframe')) results.extra.firstframe = await measureFirstFrame(bench);
   if (part('refine')) results.extra.refine = await measureRefine(bench);
+  if (part('element')) results.extra.element = await measureElement(bench);
 } finally {
   await browser.close();
   await site.close();

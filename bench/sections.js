@@ -215,6 +215,40 @@ export function refineSection(byDemo) {
     out.push(`### ${slug}`, '', '| samples | ms from the change | RMSE |', '| --- | --- | --- |');
     for (const row of r.rows) out.push(`| ${row.samples} (refined) | ${fmt(row.ms, 0)} | ${exp(row.rmse)} |`);
     out.push(`| 4 every frame | ${fmt(r.fixed.ms, 0)} a frame | ${exp(r.fixed.rmse)} |`, '');
+    if (r.atFixed) {
+      const closer = r.atFixed.rmse < r.fixed.rmse;
+      out.push(
+        `At the wall time of one 4-sample frame (${fmt(r.fixed.ms, 0)} ms) refinement had ${r.atFixed.samples} samples, RMSE ${exp(r.atFixed.rmse)} against ${exp(r.fixed.rmse)}: the goal "closer to the reference" **${closer ? 'holds' : 'does not hold'}**.`,
+        '',
+      );
+    }
+    if (r.drag) {
+      const ratio = r.drag.dragging / r.drag.still;
+      out.push(
+        `A frame while a pointer drags it (drawn at 0.4 of each side) ${fmt(r.drag.dragging, 1)} ms against ${fmt(r.drag.still, 1)} ms still (the balanced preset, one sample): ${fmt(ratio, 2)}×, the goal "at most ¼" **${ratio <= 0.25 ? 'holds' : 'does not hold'}**. Each is the median of frames drawn for a change and waited for (1-pixel read), in alternating blocks.`,
+        '',
+      );
+    }
   }
   return out;
+}
+
+/** <raylab-scene> against a page that owns its canvas, shown without a copy and by copying. */
+export function elementSection(rows) {
+  const ms = Object.fromEntries(rows.map((r) => [r.id, r.ms]));
+  const ratio = (a, b) => fmt(ms[a] / ms[b], 2);
+  const verdict = (ok) => (ok ? 'holds' : 'does not hold');
+  return [
+    '## The element against its own canvas',
+    '',
+    "`<raylab-scene>` draws with one WebGL context for every element on the page. Where the browser has WebGL 2 on an OffscreenCanvas, the renderer draws there, its drawing buffer sized to each element's frame and handed to the element's `bitmaprenderer` canvas as it is (`transferToImageBitmap`, no copy); else, or with `sharedOptions.present = 'copy'`, each frame is copied onto the element's 2D canvas (`drawImage`, the way before). The page that owns its canvas is a demo page at the same size: the same Stage, drawing straight to its canvas. A frame is drawn for a change and shown, then waited for (a 1-pixel read of the WebGL context and, copying, of the element's 2D canvas, which makes the copy finish); the browser's compositing is in neither. 512² (the many: 40 elements of 80² against one of 506², the same pixels); the median over 5 rounds of 12 frames, pages alternating.",
+    '',
+    '| page | ms a frame |',
+    '| --- | --- |',
+    ...rows.map((r) => `| ${r.label} | ${fmt(r.ms, 1)} |`),
+    '',
+    `- Empty pass: the element takes ${ratio('element:empty', 'page:empty')}× its own canvas's time (copied: ${ratio('copy:empty', 'page:empty')}×); csg ${ratio('element:csg', 'page:csg')}× (copied: ${ratio('copy:csg', 'page:csg')}×). The goal "within 1.5×" **${verdict(ms['element:empty'] <= 1.5 * ms['page:empty'] && ms['element:csg'] <= 1.5 * ms['page:csg'])}**.`,
+    `- 40 elements take ${ratio('element:many', 'element:one-big')}× one element of the same pixels (copied: ${ratio('copy:many', 'copy:one-big')}×), ${fmt(ms['copy:many'] / ms['element:many'], 1)}× less time than copying them. The goal "grows with the pixels, not the count" **${verdict(ms['element:many'] <= 1.5 * ms['element:one-big'])}**: each element's frame still pays a fixed cost (${fmt((ms['element:many'] - ms['element:one-big']) / 39, 2)} ms here: its stage's work and a fresh drawing buffer after each hand-over).`,
+    '',
+  ];
 }

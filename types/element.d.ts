@@ -272,8 +272,8 @@ export declare class RaylabScene extends HTMLElement {
 
 /** The WebGL context that every `<raylab-scene>` on the page shares. */
 export interface SharedContext {
-  /** The canvas of the shared renderer (never in the page). */
-  readonly canvas: HTMLCanvasElement;
+  /** The canvas of the shared renderer (never in the page): an OffscreenCanvas where elements are shown without a copy. */
+  readonly canvas: HTMLCanvasElement | OffscreenCanvas;
   /** The shared THREE.WebGLRenderer; null when WebGL2 is unavailable. */
   readonly renderer: { getContext(): WebGL2RenderingContext } | null;
   /** Why the renderer could not be made, else null. */
@@ -288,6 +288,13 @@ export interface SharedContext {
 
 /** The shared context if an element has made it (for tests and tools), else null. */
 export declare function currentContext(): SharedContext | null;
+
+/**
+ * How elements are shown, read when the shared context is made (the first element):
+ * 'auto' hands each frame to the element's canvas without a copy where the browser has
+ * WebGL 2 on an OffscreenCanvas; 'copy' always copies it onto a 2D canvas.
+ */
+export declare const sharedOptions: { present: 'auto' | 'copy' };
 
 declare global {
   interface HTMLElementTagNameMap {

@@ -3,9 +3,10 @@ import { createRenderer } from '../runtime/renderer.js';
 /**
  * The one WebGL context every <raylab-scene> on a page draws with. Chrome keeps 16 live
  * WebGL contexts per page and silently drops the least recently used past that, so the
- * elements share one THREE.WebGLRenderer on a canvas that is never in the page: each
- * element's Stage draws into the bottom-left corner of its drawing buffer and copies the
- * frame onto the element's own 2D canvas (SharedOutput in src/runtime/).
+ * elements share one THREE.WebGLRenderer on a canvas that is never in the page: an
+ * OffscreenCanvas whose drawing buffer each frame is handed to the element's canvas without
+ * a copy, else (no OffscreenCanvas WebGL 2, or `sharedOptions.present = 'copy'`) a canvas
+ * whose frames are copied onto the elements' 2D canvases (SharedOutput in src/runtime/).
  *
  * One animation-frame loop serves every element. Each frame it draws the elements that are
  * due (on screen, and changed or animated: Stage.needsFrame), least recently drawn first,
@@ -14,7 +15,7 @@ import { createRenderer } from '../runtime/renderer.js';
  * rate and the heavy one gets about the share of time it would have alone at one frame in
  * that many; when nothing else is due it draws every frame. The cost of a draw is its GPU
  * time where the context has timer queries (the stage's FrameTimer), else the CPU time of
- * the draw and the copy.
+ * the draw and any copy (drawCost).
  */
 export class SharedContext {
   constructor() {
@@ -27,10 +28,12 @@ export class SharedContext {
     this.sequence = 0;
     this.frameIndex = 0;
     this.raf = 0;
-    this.canvas = document.createElement('canvas');
+    this.canvas = null;
     try {
-      this.renderer = createRenderer(this.canvas);
+      this.renderer = offscreenRenderer() ?? createRenderer(document.createElement('canvas'));
+      this.canvas = this.renderer.domElement;
     } catch (error) {
+      this.canvas = document.createElement('canvas');
       this.error = error;
     }
     this.canvas.addEventListener('webglcontextlost', () => {
@@ -63,8 +66,8 @@ export class SharedContext {
   }
 
   /**
-   * The drawing buffer grows to the largest element drawn (Stage.resize); once that element
-   * is gone it shrinks to the largest left, when that halves its area or more.
+   * Copying, the drawing buffer grows to the largest element drawn (Stage.resize); once that
+   * element is gone it shrinks to the largest left, when that halves its area or more.
    */
   fitBuffer() {
     if (!this.renderer || this.lost) return;
@@ -105,12 +108,37 @@ export class SharedContext {
         view.drawFailed?.(error);
       }
       view.lastDrawn = ++this.sequence;
-      const cost = Math.max(performance.now() - start, view.stage?.timer.median(5) ?? 0);
+      const cost = drawCost(view, performance.now() - start);
       view.restUntil = failed ? frame + 60 : cost > this.budgetMs ? frame + Math.ceil(cost / this.budgetMs) : 0;
       spent += cost;
       if (spent >= this.budgetMs) break;
     }
   }
+}
+
+/**
+ * A draw's cost: its GPU time where there are timer queries, else its CPU time. Copying, the
+ * CPU time counts even then (the copy is CPU work); handing a bitmap over waits for all the
+ * GPU work queued before it, other elements' too, so its CPU time is not its own.
+ */
+function drawCost(view, cpuMs) {
+  const gpuMs = view.stage?.timer.median(5) ?? null;
+  if (view.stage?.output.mode === 'copy') return Math.max(cpuMs, gpuMs ?? 0);
+  return gpuMs ?? cpuMs;
+}
+
+/** How elements made from now on are shown: 'auto' (without a copy where the browser can), or 'copy'. */
+export const sharedOptions = { present: 'auto' };
+
+/** A renderer on an OffscreenCanvas, or null where the browser has no WebGL 2 there. */
+function offscreenRenderer() {
+  if (sharedOptions.present === 'copy' || typeof OffscreenCanvas === 'undefined') return null;
+  if (typeof ImageBitmapRenderingContext === 'undefined') return null;
+  const canvas = new OffscreenCanvas(1, 1);
+  // Asked first with three's attributes (three then gets this context), so that a browser
+  // with no WebGL 2 there falls back to copying without three logging an error.
+  const attributes = { alpha: false, antialias: false, stencil: false, powerPreference: 'high-performance' };
+  return canvas.getContext('webgl2', attributes) ? createRenderer(canvas) : null;
 }
 
 let instance = null;

@@ -4,7 +4,7 @@
  * another copy, keeps the first definition.
  */
 import { RaylabScene } from './RaylabScene.js';
-import { currentContext } from './SharedContext.js';
+import { currentContext, sharedOptions } from './SharedContext.js';
 import { GLSL_UPDATE_EVENT } from '../glsl/core.js';
 
 if (globalThis.customElements && !customElements.get('raylab-scene')) {
@@ -16,4 +16,4 @@ if (globalThis.customElements && !customElements.get('raylab-scene')) {
   });
 }
 
-export { RaylabScene, currentContext };
+export { RaylabScene, currentContext, sharedOptions };

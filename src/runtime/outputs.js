@@ -28,15 +28,21 @@ export class CanvasOutput {
 }
 
 /**
- * A region of a shared renderer's drawing buffer (its bottom-left corner), copied onto the
- * element's own 2D canvas after each frame: many elements, one WebGL context. Whoever shares
- * the renderer (the element's SharedContext) decides when each draws.
+ * A shared renderer's frame shown on the element's own canvas: many elements, one WebGL
+ * context. Whoever shares the renderer (the element's SharedContext) decides when each draws.
+ * Where the renderer draws on an OffscreenCanvas ("bitmap"), the drawing buffer is sized to
+ * each frame and handed to the element's `bitmaprenderer` canvas as it is, with no copy;
+ * else ("copy") each frame is drawn in the bottom-left corner of a buffer that grows to the
+ * largest frame and is copied onto the element's 2D canvas.
  */
 export class SharedOutput {
   constructor(canvas, renderer) {
     this.canvas = canvas;
     this.renderer = renderer;
-    this.context2d = canvas.getContext('2d', { alpha: false });
+    this.mode = isOffscreen(renderer.domElement) ? 'bitmap' : 'copy';
+    this.context = canvas.getContext(this.mode === 'bitmap' ? 'bitmaprenderer' : '2d', { alpha: false });
+    this.readback = null;
+    if (this.mode === 'bitmap') this.keepReadable();
     this.startsVisible = false; // off screen until the intersection observer says otherwise
     this.drawnByOwner = true;
   }
@@ -52,10 +58,10 @@ export class SharedOutput {
   }
 
   /**
-   * The shared drawing buffer only grows, to the largest frame asked of it, within the pixel
-   * budget (past it, to this frame's size alone). Where the browser gave a smaller buffer
-   * than the canvas asks, the canvas shrinks to that buffer, so that canvas and buffer
-   * pixels are one (browsers differ on which drawImage reads), and the frame fits in it.
+   * The buffer's size for a frame: this frame's (bitmap), or the largest asked of it within
+   * the pixel budget (copy; past the budget, this frame's alone). Where the browser gave a
+   * smaller buffer than the canvas asks, the canvas shrinks to that buffer, so that canvas
+   * and buffer pixels are one (browsers differ on which drawImage reads), and the frame fits.
    */
   grow(width, height) {
     const canvas = this.renderer.domElement;
@@ -63,8 +69,9 @@ export class SharedOutput {
     if (gl.isContextLost()) return [width, height]; // a lost buffer measures 0×0
     const shrunk = () => gl.drawingBufferWidth < canvas.width || gl.drawingBufferHeight < canvas.height;
     if (shrunk()) this.renderer.setSize(gl.drawingBufferWidth, gl.drawingBufferHeight, false);
-    if (canvas.width < width || canvas.height < height) {
-      let [w, h] = [Math.max(canvas.width, width), Math.max(canvas.height, height)];
+    const exact = this.mode === 'bitmap';
+    if (exact ? canvas.width !== width || canvas.height !== height : canvas.width < width || canvas.height < height) {
+      let [w, h] = exact ? [width, height] : [Math.max(canvas.width, width), Math.max(canvas.height, height)];
       if (w * h > MAX_PIXELS) [w, h] = [width, height];
       this.renderer.setSize(w, h, false);
       if (shrunk()) this.renderer.setSize(gl.drawingBufferWidth, gl.drawingBufferHeight, false);
@@ -72,12 +79,40 @@ export class SharedOutput {
     return [Math.min(width, canvas.width), Math.min(height, canvas.height)];
   }
 
-  /** Copies the frame from the bottom-left corner of the shared buffer onto the element's canvas. */
+  /** Puts the frame (the bottom-left corner of the shared buffer) on the element's canvas. */
   present(width, height) {
     const glCanvas = this.renderer.domElement;
     if (this.renderer.getContext().isContextLost()) return;
-    this.context2d.drawImage(glCanvas, 0, glCanvas.height - height, width, height, 0, 0, width, height);
+    if (this.mode === 'bitmap') this.context.transferFromImageBitmap(glCanvas.transferToImageBitmap());
+    else this.context.drawImage(glCanvas, 0, glCanvas.height - height, width, height, 0, 0, width, height);
+    if (this.readback) this.copyToReadback();
+  }
+
+  /**
+   * A bitmap canvas has no 2D context, and code that reads an element's pixels asks for one
+   * (canvas.getContext('2d').getImageData): it gets the 2D context of a copy, kept up to date
+   * from then on. Only an element whose pixels are read pays for a copy.
+   */
+  keepReadable() {
+    const native = this.canvas.getContext.bind(this.canvas);
+    this.canvas.getContext = (type, options) => {
+      if (type !== '2d') return native(type, options);
+      if (!this.readback) {
+        this.readback = document.createElement('canvas').getContext('2d', { willReadFrequently: true });
+        this.copyToReadback();
+      }
+      return this.readback;
+    };
+  }
+
+  copyToReadback() {
+    const copy = this.readback.canvas;
+    if (copy.width !== this.canvas.width || copy.height !== this.canvas.height)
+      Object.assign(copy, { width: this.canvas.width, height: this.canvas.height });
+    this.readback.drawImage(this.canvas, 0, 0);
   }
 
   dispose() {}
 }
+
+const isOffscreen = (canvas) => typeof OffscreenCanvas !== 'undefined' && canvas instanceof OffscreenCanvas;

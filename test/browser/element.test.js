@@ -9,12 +9,14 @@ const browser = useBrowser();
 /** Counts WebGL contexts, live observers and listeners on window/document, before any script runs. */
 function instrument() {
   const contexts = new Set();
-  const getContext = HTMLCanvasElement.prototype.getContext;
-  HTMLCanvasElement.prototype.getContext = function (type, ...rest) {
-    const context = getContext.call(this, type, ...rest);
-    if (context && /webgl/.test(type)) contexts.add(this);
-    return context;
-  };
+  for (const Canvas of [HTMLCanvasElement, OffscreenCanvas]) {
+    const getContext = Canvas.prototype.getContext;
+    Canvas.prototype.getContext = function (type, ...rest) {
+      const context = getContext.call(this, type, ...rest);
+      if (context && /webgl/.test(type)) contexts.add(this);
+      return context;
+    };
+  }
   const listeners = new Map(); // target -> Set of "type fn" registrations
   const add = EventTarget.prototype.addEventListener;
   const remove = EventTarget.prototype.removeEventListener;
@@ -59,7 +61,7 @@ function instrument() {
   };
 }
 
-async function openFixture({ width = 1024, height = 768, before = null, media = null } = {}) {
+async function openFixture({ width = 1024, height = 768, before = null, media = null, query = '' } = {}) {
   const page = await browser().newPage();
   const log = { errors: [], warnings: [], all: [] };
   page.on('console', (m) => {
@@ -72,7 +74,7 @@ async function openFixture({ width = 1024, height = 768, before = null, media = 
   if (media) await page.emulateMediaFeatures(media);
   await page.evaluateOnNewDocument(instrument);
   if (before) await page.evaluateOnNewDocument(before);
-  await page.goto(`${siteUrl}test/fixtures/element/`, { waitUntil: 'load' });
+  await page.goto(`${siteUrl}test/fixtures/element/${query}`, { waitUntil: 'load' });
   await page.waitForFunction(() => window.raylabElement);
   return { page, log };
 }
@@ -125,23 +127,44 @@ void main() { gl_FragColor = vec4(gl_FragCoord.xy / resolution, 0.5 + 0.5 * sin(
 </script></raylab-scene>`;
 
 describe('<raylab-scene>: one context for all', () => {
-  it('renders 40 elements, each non-blank, on one WebGL context with no context warning', async () => {
-    const { page, log } = await openFixture({ width: 1100, height: 400 });
-    const demos = ['sphere', 'csg', 'raycast', 'noise', 'spheres', 'marching', 'blend', 'raytrace'];
-    const html = Array.from({ length: 40 }, (_, i) =>
-      i % 5 === 0 ? `<raylab-scene demo="${demos[(i / 5) | 0]}" time="1"></raylab-scene>` : gradient(i),
-    ).join('\n');
-    const results = await addScenes(page, html);
-    expect(results.flatMap((r, i) => r.errors.map((e) => `${i}: ${e.file}:${e.line} ${e.message}`))).toEqual([]);
-    const scenes = await readScenes(page);
-    expect(scenes).toHaveLength(40);
-    expect(scenes.filter((s) => !nonBlank(s)).length, 'blank elements').toBe(0);
-    expect(scenes.every((s) => s.width === 96 && s.height === 54)).toBe(true);
-    expect(await page.evaluate(() => window.__probe.contexts())).toBe(1);
-    expect(log.all.filter((m) => /too many active webgl contexts/i.test(m))).toEqual([]);
-    expect(log.errors).toEqual([]);
-    await page.close();
-  });
+  // Shown without a copy (an OffscreenCanvas's buffer handed to each element's bitmap canvas),
+  // by copying (?present=copy), and by copying where the browser has no WebGL on an OffscreenCanvas.
+  const noOffscreenWebgl = () => {
+    const getContext = OffscreenCanvas.prototype.getContext;
+    OffscreenCanvas.prototype.getContext = function (type, ...rest) {
+      return /webgl/.test(type) ? null : getContext.call(this, type, ...rest);
+    };
+  };
+  for (const [way, options, mode, count] of [
+    ['without a copy', {}, 'bitmap', 40],
+    ['copied', { query: '?present=copy' }, 'copy', 5],
+    ['copied, no WebGL on OffscreenCanvas', { before: noOffscreenWebgl }, 'copy', 5],
+  ])
+    it(`renders ${count} elements, each non-blank, on one WebGL context with no context warning (${way})`, async () => {
+      const { page, log } = await openFixture({ width: 1100, height: 400, ...options });
+      const demos = ['sphere', 'csg', 'raycast', 'noise', 'spheres', 'marching', 'blend', 'raytrace'];
+      const html = Array.from({ length: count }, (_, i) =>
+        i % 5 === 0 ? `<raylab-scene demo="${demos[(i / 5) | 0]}" time="1"></raylab-scene>` : gradient(i),
+      ).join('\n');
+      const results = await addScenes(page, html);
+      expect(results.flatMap((r, i) => r.errors.map((e) => `${i}: ${e.file}:${e.line} ${e.message}`))).toEqual([]);
+      const modes = await page.evaluate(() =>
+        [...document.querySelectorAll('raylab-scene')].map((s) => s.stage.output.mode),
+      );
+      expect(new Set(modes)).toEqual(new Set([mode]));
+      const scenes = await readScenes(page);
+      expect(scenes).toHaveLength(count);
+      expect(scenes.filter((s) => !nonBlank(s)).length, 'blank elements').toBe(0);
+      expect(scenes.every((s) => s.width === 96 && s.height === 54)).toBe(true);
+      // The gradients: red (x + 0.5) / width, green (y + 0.5) / height from the bottom (row 0 is the top).
+      const corner = (s, x, y) => s.data.slice(4 * (y * s.width + x), 4 * (y * s.width + x) + 2);
+      expect(corner(scenes[1], 0, 53)).toEqual([1, 2]);
+      expect(corner(scenes[1], 95, 0)).toEqual([254, 253]);
+      expect(await page.evaluate(() => window.__probe.contexts())).toBe(1);
+      expect(log.all.filter((m) => /too many active webgl contexts/i.test(m))).toEqual([]);
+      expect(log.errors).toEqual([]);
+      await page.close();
+    });
 
   it('draws only elements on screen, and an off-screen one once it scrolls into view', async () => {
     const { page } = await openFixture({ width: 400, height: 300 });
@@ -291,10 +314,12 @@ void main() {
   it('without WebGL 2 shows a fallback message in each element and throws nothing', async () => {
     const { page, log } = await openFixture({
       before: () => {
-        const getContext = HTMLCanvasElement.prototype.getContext;
-        HTMLCanvasElement.prototype.getContext = function (type, ...rest) {
-          return /webgl/.test(type) ? null : getContext.call(this, type, ...rest);
-        };
+        for (const Canvas of [HTMLCanvasElement, OffscreenCanvas]) {
+          const getContext = Canvas.prototype.getContext;
+          Canvas.prototype.getContext = function (type, ...rest) {
+            return /webgl/.test(type) ? null : getContext.call(this, type, ...rest);
+          };
+        }
       },
     });
     const results = await addScenes(page, `<raylab-scene demo="csg"></raylab-scene>${gradient(1)}${ANIMATED}`);

@@ -1,6 +1,6 @@
 // A package consumer, only type-checked (test/unit/types.test.js): every export used as its
 // docs say, and a few misuses that the declarations must reject (@ts-expect-error).
-import { RaylabScene, currentContext, type ReadyInfo, type ShaderError } from 'raylab/element';
+import { RaylabScene, currentContext, sharedOptions, type ReadyInfo, type ShaderError } from 'raylab/element';
 import raylab, { glslify, stripGlslComments } from 'raylab/vite';
 import { FILES_COMMENT, GlslBundleError, bundleGlsl } from 'raylab/glslify';
 import {
@@ -34,6 +34,9 @@ import type { UserConfig } from 'vite';
 import shader, { files as shaderFiles } from './scene.glsl';
 
 // raylab/element
+sharedOptions.present = 'copy';
+// @ts-expect-error: no such way of showing
+sharedOptions.present = 'scissor';
 const el = document.createElement('raylab-scene');
 const same: RaylabScene = el;
 el.demo = 'csg';
