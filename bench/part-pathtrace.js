@@ -3,21 +3,39 @@
 // for the same wall time as the old one needs for BUDGET samples, and its mean radiance
 // (the accumulation's sum / count, read as float32) is compared with the reference's: RMSE
 // over pixels and channels, linear. Integrators: NEE alone, one sample a frame (as before
-// MIS), NEE with MIS, MIS with 4 and 16 samples a frame (less per-frame overhead), and that
-// with the firefly clamp at two caps (biased).
+// MIS), NEE with MIS, MIS with 4, 16 and 32 samples a frame (less per-frame overhead), that
+// with the firefly clamp at two caps (biased) or Russian roulette from earlier bounces, and
+// with the first hit's samples from a low-discrepancy sequence (white noise everywhere else).
 const SIZE = [128, 72];
 
 const VARIANTS = [
-  { id: 'nee', label: 'NEE (before MIS), 1 sample a frame', values: { mis: 0, clamp: 0, spf: 1 } },
-  { id: 'mis', label: 'NEE + MIS (power heuristic), 1 a frame', values: { mis: 1, clamp: 0, spf: 1 } },
-  { id: 'mis-spf4', label: 'MIS, 4 samples a frame', values: { mis: 1, clamp: 0, spf: 4 } },
-  { id: 'mis-spf16', label: 'MIS, 16 samples a frame', values: { mis: 1, clamp: 0, spf: 16 } },
-  { id: 'mis-spf16-clamp-20', label: 'MIS, 16 a frame, clamp 20', values: { mis: 1, clamp: 20, spf: 16 } },
-  { id: 'mis-spf16-clamp-5', label: 'MIS, 16 a frame, clamp 5', values: { mis: 1, clamp: 5, spf: 16 } },
+  { id: 'nee', label: 'NEE (before MIS), 1 sample a frame', values: { mis: 0, clamp: 0, spf: 1, lds: 0 } },
+  { id: 'mis', label: 'NEE + MIS (power heuristic), 1 a frame', values: { mis: 1, clamp: 0, spf: 1, lds: 0 } },
+  { id: 'mis-spf4', label: 'MIS, 4 samples a frame', values: { mis: 1, clamp: 0, spf: 4, lds: 0 } },
+  { id: 'mis-spf16', label: 'MIS, 16 samples a frame', values: { mis: 1, clamp: 0, spf: 16, lds: 0 } },
+  { id: 'mis-spf16-clamp-20', label: 'MIS, 16 a frame, clamp 20', values: { mis: 1, clamp: 20, spf: 16, lds: 0 } },
+  { id: 'mis-spf16-clamp-5', label: 'MIS, 16 a frame, clamp 5', values: { mis: 1, clamp: 5, spf: 16, lds: 0 } },
+  {
+    id: 'mis-spf16-rr1',
+    label: 'MIS, 16 a frame, roulette from bounce 1',
+    values: { mis: 1, clamp: 0, spf: 16, rr: 1, lds: 0 },
+  },
+  {
+    id: 'mis-spf16-rr2',
+    label: 'MIS, 16 a frame, roulette from bounce 2',
+    values: { mis: 1, clamp: 0, spf: 16, rr: 2, lds: 0 },
+  },
+  { id: 'mis-spf32', label: 'MIS, 32 samples a frame', values: { mis: 1, clamp: 0, spf: 32, lds: 0 } },
+  {
+    id: 'mis-lds',
+    label: 'MIS, low-discrepancy first samples, 1 a frame',
+    values: { mis: 1, clamp: 0, spf: 1, lds: 1 },
+  },
+  { id: 'mis-spf16-lds', label: 'MIS, 16 a frame, low-discrepancy', values: { mis: 1, clamp: 0, spf: 16, lds: 1 } },
 ];
 // The reference: the balanced preset's 8 bounces (so the error is the integrator's noise, and
 // the clamp's bias), MIS, no clamp, many samples, 4 a frame.
-const REFERENCE = { preset: 'balanced', values: { mis: 1, clamp: 0, spf: 4 } };
+const REFERENCE = { preset: 'balanced', values: { mis: 1, clamp: 0, spf: 4, lds: 0 } };
 
 // In the page: gathers samples (until `count`, or for `ms`), returns the mean radiance and the time.
 async function gather({ preset, values, count, ms }) {

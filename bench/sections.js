@@ -178,13 +178,24 @@ export function pathtraceSection(p) {
   return [
     '## Path tracer: error at equal time',
     '',
-    `The Cornell box at ${p.size.join('×')}, the balanced preset (8 bounces). The reference has the same 8 bounces (so the error is each integrator's noise, and the clamp's bias), MIS and no clamp, at ${p.reference.samples} samples. Each integrator gathers samples for the wall time NEE alone needs for ${p.budget}; its mean radiance (the accumulation's sum / count, float32) is compared with the reference's: RMSE over pixels and channels, linear. The clamp caps the luminance of each contribution after the first bounce: it trades bias for the fireflies of paths through the glass and off the mirror.`,
+    `The Cornell box at ${p.size.join('×')}, the balanced preset (8 bounces). The reference has the same 8 bounces (so the error is each integrator's noise, and the clamp's bias), MIS and no clamp, at ${p.reference.samples} samples. Each integrator gathers samples for the wall time NEE alone needs for ${p.budget}; its mean radiance (the accumulation's sum / count, float32) is compared with the reference's: RMSE over pixels and channels, linear. The clamp caps the luminance of each contribution after the first bounce: it trades bias for the fireflies of paths through the glass and off the mirror. Low-discrepancy first samples take each pixel's jitter and its first diffuse hit's light and BSDF samples from a 6D Kronecker sequence (R6), rotated per pixel (shaders/path/kroneckerSample.glsl); the reference does not, so that its noise and theirs are independent.`,
     '',
     "| integrator | samples in the time | ms | RMSE | NEE alone's RMSE / this |",
     '| --- | --- | --- | --- | --- |',
     ...p.rows.map(
       (r) => `| ${r.label} | ${r.samples} | ${fmt(r.ms, 0)} | ${exp(r.rmse)} | ${fmt(old.rmse / r.rmse, 2)}× |`,
     ),
+    '',
+    ...pathtraceVerdict(p.rows),
+  ];
+}
+
+function pathtraceVerdict([old, ...rows]) {
+  const unclamped = rows.filter((r) => !/clamp/.test(r.id));
+  const best = unclamped.reduce((a, b) => (b.rmse < a.rmse ? b : a));
+  const ratio = old.rmse / best.rmse;
+  return [
+    `The best unbiased integrator at equal time, ${best.label}, has ${fmt(ratio, 2)}× lower error than NEE alone: the goal "at least 2×" **${ratio >= 2 ? 'holds' : 'does not hold'}**.`,
     '',
   ];
 }

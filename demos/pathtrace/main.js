@@ -1,6 +1,7 @@
 import fragmentShader from './scene.glsl';
 
-// Samples per frame, bounce depth, MIS and the firefly clamp, compile-time. `accumulator` tells the page
+// Samples per frame, bounce depth, Russian roulette, MIS, low-discrepancy first samples and the
+// firefly clamp, compile-time. `accumulator` tells the page
 // to give the runtime the same samples per frame, so that its sample count stays right.
 const pathQuality = {
   knobs: [
@@ -14,8 +15,10 @@ const pathQuality = {
       accumulator: 'samplesPerFrame',
     },
     { name: 'bounces', label: 'bounce depth', define: 'PATH_MAX_BOUNCES', type: 'int', min: 1, max: 64 },
+    { name: 'rr', label: 'bounces before Russian roulette', define: 'PATH_RR_START', type: 'int', min: 0, max: 64 },
     { name: 'nee', label: 'next-event estimation', define: 'PATH_NEE', type: 'bool' },
     { name: 'mis', label: 'MIS of light and BSDF samples', define: 'PATH_MIS', type: 'bool' },
+    { name: 'lds', label: 'low-discrepancy first samples', define: 'PATH_LDS', type: 'bool' },
     {
       name: 'clamp',
       label: 'firefly clamp (luminance; 0 off, biased)',
@@ -26,12 +29,12 @@ const pathQuality = {
     },
   ],
   presets: {
-    draft: { spf: 1, bounces: 3, nee: 1, mis: 1, clamp: 0 },
-    balanced: { spf: 1, bounces: 8, nee: 1, mis: 1, clamp: 0 },
+    draft: { spf: 1, bounces: 3, rr: 3, nee: 1, mis: 1, lds: 1, clamp: 0 },
+    balanced: { spf: 1, bounces: 8, rr: 3, nee: 1, mis: 1, lds: 1, clamp: 0 },
     // More samples a frame converge faster for the same wall time (bench/REPORT.md): the
     // frame's fixed cost is paid once for all of them. Balanced keeps one, for a light frame.
-    high: { spf: 8, bounces: 12, nee: 1, mis: 1, clamp: 0 },
-    reference: { spf: 16, bounces: 32, nee: 1, mis: 1, clamp: 0 },
+    high: { spf: 8, bounces: 12, rr: 3, nee: 1, mis: 1, lds: 1, clamp: 0 },
+    reference: { spf: 16, bounces: 32, rr: 3, nee: 1, mis: 1, lds: 1, clamp: 0 },
   },
   default: 'balanced',
 };

@@ -14,9 +14,13 @@ uniform int samples; // samples per pixel accumulated before this frame (the run
 #pragma glslify: orbitEye = require('../../shaders/raymarch/orbitEye.glsl')
 #pragma glslify: randomSeed = require('../../shaders/path/randomSeed.glsl')
 #pragma glslify: random01 = require('../../shaders/path/random01.glsl')
+#pragma glslify: kroneckerSample = require('../../shaders/path/kroneckerSample.glsl')
 
 #ifndef PATH_SAMPLES
 #define PATH_SAMPLES 1
+#endif
+#ifndef PATH_LDS
+#define PATH_LDS 0
 #endif
 #define WHITE 0
 #define RED 1
@@ -137,10 +141,18 @@ void main() {
   vec3 sum = vec3(0.0);
   for (int s = 0; s < PATH_SAMPLES; s++) {
     uint rng = randomSeed(uvec2(gl_FragCoord.xy), uint(samples + s));
+#if PATH_LDS
+    // The pixel's samples spread evenly over jitter and the first hit's light and BSDF samples.
+    vec2 jitter, uLight, uBsdf;
+    kroneckerSample(uint(samples + s), randomSeed(uvec2(gl_FragCoord.xy), 0xffffffffu), jitter, uLight, uBsdf);
+    vec3 rd = cameraRay(camera, gl_FragCoord.xy + jitter - 0.5, resolution, 40.0);
+    sum += pathTrace(eye, rd, rng, vec4(uLight, uBsdf));
+#else
     // Jitter within the pixel: the accumulation is also the antialiasing.
     vec2 jitter = vec2(random01(rng), random01(rng)) - 0.5;
     vec3 rd = cameraRay(camera, gl_FragCoord.xy + jitter, resolution, 40.0);
     sum += pathTrace(eye, rd, rng);
+#endif
   }
   gl_FragColor = vec4(sum, float(PATH_SAMPLES));
 }

@@ -16,7 +16,8 @@ options:
 exact: unbiased but for the bounce limit (paths longer than PATH_MAX_BOUNCES are cut), PATH_CLAMP and float32
   rounding
 returns: the radiance estimate of one sample (linear)
-range: |rd| = 1; rng from randomSeed
+range: |rd| = 1; rng from randomSeed. pathTrace(ro, rd, rng, vec4 first) takes the first diffuse hit's light and
+  BSDF samples from first.xy and first.zw, in [0, 1) (stratified, e.g. kroneckerSample's), and the rest from rng
 source: Kajiya, "The Rendering Equation", SIGGRAPH 1986; Pharr, Jakob and Humphreys, Physically Based Rendering,
   3rd ed., ch. 14; Veach and Guibas, "Optimally Combining Sampling Techniques for Monte Carlo Rendering", 1995
 */
@@ -55,7 +56,16 @@ vec3 pathClamp(vec3 c, int bounce) {
   return luminance > float(PATH_CLAMP) ? c * (float(PATH_CLAMP) / luminance) : c;
 }
 
+vec3 pathTrace(vec3 ro, vec3 rd, inout uint rng, vec4 first);
+
+// Every number from rng (the first diffuse hit's too).
 vec3 pathTrace(vec3 ro, vec3 rd, inout uint rng) {
+  return pathTrace(ro, rd, rng, vec4(-1.0));
+}
+
+// first.xy and first.zw: the first diffuse hit's light and BSDF samples (first.x < 0: from rng).
+vec3 pathTrace(vec3 ro, vec3 rd, inout uint rng, vec4 first) {
+  bool given = first.x >= 0.0; // the first diffuse hit's numbers are given (until it is passed)
   vec3 radiance = vec3(0.0);
   vec3 throughput = vec3(1.0);
   bool countEmission = true; // the camera ray, and every ray after a mirror or glass bounce
@@ -93,7 +103,9 @@ vec3 pathTrace(vec3 ro, vec3 rd, inout uint rng) {
       vec3 wi;
       float dist;
       int lightId;
-      vec3 li = sampleLight(p, vec2(random01(rng), random01(rng)), wi, dist, lightId);
+      vec2 uLight = first.xy;
+      if (!given) uLight = vec2(random01(rng), random01(rng));
+      vec3 li = sampleLight(p, uLight, wi, dist, lightId);
       sampledLight = lightId;
       float cosSurface = dot(nf, wi);
       if (cosSurface > 0.0 && dot(li, li) > 0.0) {
@@ -114,7 +126,10 @@ vec3 pathTrace(vec3 ro, vec3 rd, inout uint rng) {
 #else
       countEmission = true;
 #endif
-      rd = cosineSampleHemisphere(nf, vec2(random01(rng), random01(rng)));
+      vec2 uBsdf = first.zw;
+      if (!given) uBsdf = vec2(random01(rng), random01(rng));
+      given = false;
+      rd = cosineSampleHemisphere(nf, uBsdf);
       ro = p + nf * offset;
       throughput *= albedo; // (albedo / pi) * cos / (cos / pi)
       bsdfPdf = max(dot(nf, rd), 0.0) / 3.14159265359;
@@ -151,5 +166,6 @@ vec3 pathTrace(vec3 ro, vec3 rd, inout uint rng) {
   }
   return radiance;
 }
+
 
 #pragma glslify: export(pathTrace)

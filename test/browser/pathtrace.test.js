@@ -9,6 +9,7 @@ const integrator = (scene) => `
 #pragma glslify: intersectSphere = require('../shaders/trace/intersectSphere.glsl')
 #pragma glslify: randomSeed = require('../shaders/path/randomSeed.glsl')
 #pragma glslify: random01 = require('../shaders/path/random01.glsl')
+#pragma glslify: kroneckerSample = require('../shaders/path/kroneckerSample.glsl')
 ${scene}
 #pragma glslify: pathTrace = require('../shaders/path/pathTrace.glsl', intersect = sceneIntersect, material = sceneMaterial, environment = sceneEnvironment, sampleLight = sceneSampleLight, lightPdf = sceneLightPdf)
 vec4 kernel(vec4 a, vec4 b, int index) {
@@ -20,7 +21,13 @@ vec4 kernel(vec4 a, vec4 b, int index) {
     vec3 ro;
     vec3 rd;
     camera(uv, ro, rd);
+#ifdef LDS
+    vec2 unused, uLight, uBsdf;
+    kroneckerSample(uint(OFFSET + s), uint(index) * 2654435761u, unused, uLight, uBsdf);
+    sum += pathTrace(ro, rd, rng, vec4(uLight, uBsdf));
+#else
     sum += pathTrace(ro, rd, rng);
+#endif
   }
   return vec4(sum / float(SAMPLES), 1.0);
 }`;
@@ -252,5 +259,72 @@ describe('path tracing: multiple importance sampling', () => {
     );
     expect(Math.abs(bias)).toBeLessThan(0.005);
     expect(rmse(mis64, reference)).toBeLessThan(rmse(nee64, reference) * 1.05);
+  });
+
+  it("takes the first hit's samples from a low-discrepancy sequence: the same mean, less noise", async () => {
+    const size = 24;
+    const rmse = (a, b) => Math.sqrt(a.reduce((sum, v, i) => sum + (v - b[i]) ** 2, 0) / a.length);
+    const reference = new Float64Array(size * size * 3);
+    for (let chunk = 0; chunk < 4; chunk++) {
+      const part = await render(LIT, { size, samples: 512, offset: 3_000_000 + chunk * 512 });
+      for (let i = 0; i < reference.length; i++) reference[i] += part[i] / 4;
+    }
+    const lds = await render(LIT, { size, samples: 512, offset: 7_000_000, defines: { LDS: 1 } });
+    const bias = (mean(lds) - mean(reference)) / mean(reference);
+    const [random64, lds64] = [
+      await render(LIT, { size, samples: 64 }),
+      await render(LIT, { size, samples: 64, defines: { LDS: 1 } }),
+    ];
+    console.log(
+      `low-discrepancy first samples: mean ${(bias * 100).toFixed(3)}% off the 2048-sample image; RMSE at 64 spp: random ${rmse(random64, reference).toExponential(3)}, Kronecker ${rmse(lds64, reference).toExponential(3)}`,
+    );
+    expect(Math.abs(bias)).toBeLessThan(0.005);
+    expect(rmse(lds64, reference)).toBeLessThan(rmse(random64, reference) * 0.8);
+  });
+});
+
+describe('kroneckerSample: the R6 sequence, rotated per seed', () => {
+  // float64 reference: g, the real root of x^7 = x + 1 (Newton), each axis' step fract(1 / g^d)
+  // as a 32-bit fraction, and the rotation from random01's PCG step on the seed.
+  let g = 1.5;
+  for (let i = 0; i < 50; i++) g -= (g ** 7 - g - 1) / (7 * g ** 6 - 1);
+  const steps = [1, 2, 3, 4, 5, 6].map((d) => BigInt(Math.round(((1 / g ** d) % 1) * 2 ** 32)) % 2n ** 32n);
+  const M = 2n ** 32n;
+  const random01 = (state) => {
+    state = (state * 747796405n + 2891336453n) % M;
+    let word = (((state >> ((state >> 28n) + 4n)) ^ state) * 277803737n) % M;
+    word = (word >> 22n) ^ word;
+    return { state, value: Number(word >> 8n) / 2 ** 24 };
+  };
+  const expected = (index, seed) => {
+    let state = seed;
+    return steps.map((step) => {
+      const next = random01(state);
+      state = next.state;
+      const shift = BigInt(Math.floor(next.value * 2 ** 24)) << 8n;
+      return Number(((shift + BigInt(index) * step) % M) >> 8n) / 2 ** 24;
+    });
+  };
+
+  it('matches float64 at 4096 (index, seed) pairs, indices up to 2^32 - 1, to the last bit', async () => {
+    const count = 4096;
+    const glsl = `
+#pragma glslify: kroneckerSample = require('../shaders/path/kroneckerSample.glsl')
+vec4 kernel(vec4 a, vec4 b, int i) {
+  uint index = uint(i) * 1048573u + (i % 7 == 0 ? 4294967295u - uint(i) : 0u);
+  vec2 p, q, r;
+  kroneckerSample(index, uint(i) * 2654435761u + 12345u, p, q, r);
+  return AXES == 0 ? vec4(p, q) : vec4(r, 0.0, 0.0);
+}`;
+    const first = await runKernel(page, { glsl, count, defines: { AXES: 0 } });
+    const last = await runKernel(page, { glsl, count, defines: { AXES: 1 } });
+    let mismatches = 0;
+    for (let i = 0; i < count; i++) {
+      const index = (BigInt(i) * 1048573n + (i % 7 === 0 ? 4294967295n - BigInt(i) : 0n)) % M;
+      const want = expected(index, (BigInt(i) * 2654435761n + 12345n) % M);
+      const got = [first[i * 4], first[i * 4 + 1], first[i * 4 + 2], first[i * 4 + 3], last[i * 4], last[i * 4 + 1]];
+      if (got.some((v, d) => v !== want[d])) mismatches++;
+    }
+    expect(mismatches).toBe(0);
   });
 });
