@@ -1,5 +1,7 @@
 import { defineConfig } from 'vitest/config';
 
+const EXTRA = ['test/browser/editor.test.js', 'test/browser/fuzz.test.js'];
+
 export default defineConfig({
   test: {
     projects: [
@@ -23,10 +25,25 @@ export default defineConfig({
           hookTimeout: 180_000,
         },
       },
+      // The live editor and the fuzzing of hostile input: `npm run test:extra`, after `npm test`
+      // in CI (half a minute that `npm test` has no room for).
+      {
+        test: {
+          name: 'browser-extra',
+          include: EXTRA,
+          environment: 'node',
+          globalSetup: ['test/browser/globalSetup.js'],
+          fileParallelism: false,
+          isolate: false,
+          testTimeout: 120_000,
+          hookTimeout: 180_000,
+        },
+      },
       {
         test: {
           name: 'browser',
           include: ['test/browser/**/*.test.js'],
+          exclude: EXTRA,
           environment: 'node',
           globalSetup: ['test/browser/globalSetup.js'],
           // One Chromium at a time: SwiftShader already uses every core.
