@@ -37,7 +37,7 @@ async function timeFrames(stages, frames) {
 }
 
 // In the page: `count` elements of `side`² (a demo, else the shader), once all are drawn.
-async function addElements({ count, side, demo, shader }) {
+async function addElements({ count, side, demo, shader, unshown }) {
   const scenes = [];
   for (let i = 0; i < count; i++) {
     const scene = document.createElement('raylab-scene');
@@ -51,6 +51,7 @@ async function addElements({ count, side, demo, shader }) {
   }
   await Promise.all(scenes.map((s) => s.ready));
   window.benchStages = scenes.map((s) => s.stage);
+  if (unshown) for (const stage of window.benchStages) stage.output.present = () => {};
 }
 
 export async function measureElement(bench) {
@@ -77,6 +78,11 @@ export async function measureElement(bench) {
       id: 'element:many',
       label: `empty pass, ${MANY} elements of ${SMALL}²`,
       element: { count: MANY, side: SMALL, shader: EMPTY },
+    },
+    {
+      id: 'element:many-unshown',
+      label: `empty pass, ${MANY} elements of ${SMALL}², drawn and not shown`,
+      element: { count: MANY, side: SMALL, shader: EMPTY, unshown: true },
     },
     {
       id: 'copy:one-big',

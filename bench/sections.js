@@ -207,11 +207,21 @@ export function firstFrameSection(rows) {
     '',
     "Page load to `ready` (the first frame on the canvas) at 640×360: `performance.now()` in the page when `window.raylab.ready` resolves, from the navigation's start, the median of three loads with the browser warm. It includes fetching and parsing the page's modules, compiling the shader (on SwiftShader, in software) and drawing one frame, as a visitor opens the page (a running clock).",
     '',
-    '| demo | first frame (ms) |',
-    '| --- | --- |',
-    ...rows.map((r) => `| ${r.slug} | ${fmt(r.ms, 0)} |`),
+    'Beside it, where the time goes (measured on the last load): the shader compiled afresh (its source with a comment added, so that no cache serves it) and one frame, each waited for; the rest is loading the page and its modules.',
+    '',
+    '| demo | first frame (ms) | compile (ms) | a frame (ms) |',
+    '| --- | --- | --- | --- |',
+    ...rows.map((r) => `| ${r.slug} | ${fmt(r.ms, 0)} | ${fmt(r.compileMs, 0)} | ${fmt(r.frameMs, 0)} |`),
+    '',
+    ...firstFrameVerdict(rows),
     '',
   ];
+}
+
+function firstFrameVerdict(rows) {
+  const over = rows.filter((r) => r.ms >= 1000).map((r) => r.slug);
+  const verdict = over.length ? `**does not hold** for ${over.join(', ')}` : '**holds**';
+  return [`The goal "every demo under 1 s" ${verdict}.`, ''];
 }
 
 /** Progressive refinement against a fixed 4 samples every frame. */
@@ -259,7 +269,7 @@ export function elementSection(rows) {
     ...rows.map((r) => `| ${r.label} | ${fmt(r.ms, 1)} |`),
     '',
     `- Empty pass: the element takes ${ratio('element:empty', 'page:empty')}× its own canvas's time (copied: ${ratio('copy:empty', 'page:empty')}×); csg ${ratio('element:csg', 'page:csg')}× (copied: ${ratio('copy:csg', 'page:csg')}×). The goal "within 1.5×" **${verdict(ms['element:empty'] <= 1.5 * ms['page:empty'] && ms['element:csg'] <= 1.5 * ms['page:csg'])}**.`,
-    `- 40 elements take ${ratio('element:many', 'element:one-big')}× one element of the same pixels (copied: ${ratio('copy:many', 'copy:one-big')}×), ${fmt(ms['copy:many'] / ms['element:many'], 1)}× less time than copying them. The goal "grows with the pixels, not the count" **${verdict(ms['element:many'] <= 1.5 * ms['element:one-big'])}**: each element's frame still pays a fixed cost (${fmt((ms['element:many'] - ms['element:one-big']) / 39, 2)} ms here: its stage's work and a fresh drawing buffer after each hand-over).`,
+    `- 40 elements take ${ratio('element:many', 'element:one-big')}× one element of the same pixels (copied: ${ratio('copy:many', 'copy:one-big')}×), ${fmt(ms['copy:many'] / ms['element:many'], 1)}× less time than copying them. The goal "grows with the pixels, not the count" **${verdict(ms['element:many'] <= 1.5 * ms['element:one-big'])}**: each element's frame still pays a fixed cost (${fmt((ms['element:many'] - ms['element:one-big']) / 39, 2)} ms here). Drawn and not shown, the 40 take ${fmt(ms['element:many-unshown'], 1)} ms: the rest is the hand-overs, each of which waits for its element's draw to finish, so that on this renderer the draws of a frame no longer overlap. Drawing every element into one atlas and handing it over once would need each scene's gl_FragCoord offset (a recompile of every scene, as the exporter's tiles do), and cropping the atlas per element is a copy again.`,
     '',
   ];
 }
