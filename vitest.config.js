@@ -1,6 +1,13 @@
 import { defineConfig } from 'vitest/config';
 
-const EXTRA = ['test/browser/editor.test.js', 'test/browser/fuzz.test.js'];
+// Slow suites CI runs after `npm test` (`npm run test:extra`): the live editor, the fuzzing
+// of hostile input, and the path tracer's Monte Carlo statistics and accumulation.
+const EXTRA = [
+  'test/browser/editor.test.js',
+  'test/browser/fuzz.test.js',
+  'test/browser/pathtrace.test.js',
+  'test/browser/accumulation.test.js',
+];
 
 export default defineConfig({
   test: {
@@ -25,8 +32,7 @@ export default defineConfig({
           hookTimeout: 180_000,
         },
       },
-      // The live editor and the fuzzing of hostile input: `npm run test:extra`, after `npm test`
-      // in CI (half a minute that `npm test` has no room for).
+      // EXTRA: `npm run test:extra`, after `npm test` in CI (a minute `npm test` has no room for).
       {
         test: {
           name: 'browser-extra',

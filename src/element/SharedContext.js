@@ -118,8 +118,9 @@ export class SharedContext {
 
 /**
  * A draw's cost: its GPU time where there are timer queries, else its CPU time. Copying, the
- * CPU time counts even then (the copy is CPU work); handing a bitmap over waits for all the
- * GPU work queued before it, other elements' too, so its CPU time is not its own.
+ * CPU time counts even then (the copy is CPU work). Without a copy it does not: resizing the
+ * shared buffer and handing it over wait for all the GPU work queued before, other elements'
+ * too, so a light scene drawn after a heavy one would be charged the heavy one's time.
  */
 function drawCost(view, cpuMs) {
   const gpuMs = view.stage?.timer.median(5) ?? null;
@@ -135,10 +136,14 @@ function offscreenRenderer() {
   if (sharedOptions.present === 'copy' || typeof OffscreenCanvas === 'undefined') return null;
   if (typeof ImageBitmapRenderingContext === 'undefined') return null;
   const canvas = new OffscreenCanvas(1, 1);
-  // Asked first with three's attributes (three then gets this context), so that a browser
-  // with no WebGL 2 there falls back to copying without three logging an error.
+  // Asked first (three then gets this context), so that a browser with no WebGL 2 there falls
+  // back to copying without three logging an error; opaque, as the copies' 2D canvases are.
   const attributes = { alpha: false, antialias: false, stencil: false, powerPreference: 'high-performance' };
-  return canvas.getContext('webgl2', attributes) ? createRenderer(canvas) : null;
+  try {
+    return canvas.getContext('webgl2', attributes) ? createRenderer(canvas) : null;
+  } catch {
+    return null;
+  }
 }
 
 let instance = null;

@@ -4,6 +4,7 @@
  */
 import { MAX_PIXELS } from './limits.js';
 import { createRenderer } from './renderer.js';
+import { keepReadable } from './readback.js';
 
 /** The page's own canvas, with a renderer (a WebGL context) of its own. */
 export class CanvasOutput {
@@ -41,8 +42,7 @@ export class SharedOutput {
     this.renderer = renderer;
     this.mode = isOffscreen(renderer.domElement) ? 'bitmap' : 'copy';
     this.context = canvas.getContext(this.mode === 'bitmap' ? 'bitmaprenderer' : '2d', { alpha: false });
-    this.readback = null;
-    if (this.mode === 'bitmap') this.keepReadable();
+    this.readable = this.mode === 'bitmap' ? keepReadable(canvas) : null;
     this.startsVisible = false; // off screen until the intersection observer says otherwise
     this.drawnByOwner = true;
   }
@@ -83,33 +83,12 @@ export class SharedOutput {
   present(width, height) {
     const glCanvas = this.renderer.domElement;
     if (this.renderer.getContext().isContextLost()) return;
-    if (this.mode === 'bitmap') this.context.transferFromImageBitmap(glCanvas.transferToImageBitmap());
-    else this.context.drawImage(glCanvas, 0, glCanvas.height - height, width, height, 0, 0, width, height);
-    if (this.readback) this.copyToReadback();
-  }
-
-  /**
-   * A bitmap canvas has no 2D context, and code that reads an element's pixels asks for one
-   * (canvas.getContext('2d').getImageData): it gets the 2D context of a copy, kept up to date
-   * from then on. Only an element whose pixels are read pays for a copy.
-   */
-  keepReadable() {
-    const native = this.canvas.getContext.bind(this.canvas);
-    this.canvas.getContext = (type, options) => {
-      if (type !== '2d') return native(type, options);
-      if (!this.readback) {
-        this.readback = document.createElement('canvas').getContext('2d', { willReadFrequently: true });
-        this.copyToReadback();
-      }
-      return this.readback;
-    };
-  }
-
-  copyToReadback() {
-    const copy = this.readback.canvas;
-    if (copy.width !== this.canvas.width || copy.height !== this.canvas.height)
-      Object.assign(copy, { width: this.canvas.width, height: this.canvas.height });
-    this.readback.drawImage(this.canvas, 0, 0);
+    if (this.mode === 'copy') {
+      this.context.drawImage(glCanvas, 0, glCanvas.height - height, width, height, 0, 0, width, height);
+      return;
+    }
+    this.context.transferFromImageBitmap(glCanvas.transferToImageBitmap());
+    this.readable.stale = true;
   }
 
   dispose() {}

@@ -526,8 +526,34 @@ void main() { gl_FragColor = vec4(1.0); }
     await page.close();
   });
 
-  it('redraws a still scene at a new devicePixelRatio, and the shared buffer shrinks when the big element leaves', async () => {
-    const { page } = await openFixture();
+  it("lets code read an element's pixels as a 2D canvas or a data URL, kept up to date through a reload", async () => {
+    const { page, log } = await openFixture();
+    const solid = (r) =>
+      `<script type="x-shader/x-fragment">void main() { gl_FragColor = vec4(${r}, 0.0, 1.0, 1.0); }</script>`;
+    await addScenes(page, `<raylab-scene time="1">${solid('1.0')}</raylab-scene>`);
+    const seen = await page.evaluate(async (next) => {
+      const scene = document.querySelector('raylab-scene');
+      const canvas = scene.shadowRoot.querySelector('canvas');
+      const context = canvas.getContext('2d'); // kept, as code that reads often does
+      const pixel = () => Array.from(context.getImageData(1, 1, 1, 1).data);
+      const before = { pixel: pixel(), url: canvas.toDataURL().length };
+      scene.innerHTML = next; // a new shader: a new output on the same canvas
+      const start = performance.now();
+      while (pixel()[0] === before.pixel[0] && performance.now() - start < 3000)
+        await new Promise((r) => requestAnimationFrame(r));
+      return { before, after: pixel(), same: canvas.getContext('2d') === context, mode: scene.stage.output.mode };
+    }, solid('0.0'));
+    expect(seen.mode).toBe('bitmap');
+    expect(seen.before.pixel).toEqual([255, 0, 255, 255]);
+    expect(seen.before.url).toBeGreaterThan(100);
+    expect(seen.after).toEqual([0, 0, 255, 255]);
+    expect(seen.same).toBe(true);
+    expect(log.errors).toEqual([]);
+    await page.close();
+  });
+
+  it('redraws a still scene at a new devicePixelRatio, and (copying) the shared buffer shrinks when the big element leaves', async () => {
+    const { page } = await openFixture({ query: '?present=copy' });
     await addScenes(
       page,
       `${gradient(2)}<raylab-scene class="big" time="1" style="width: 600px; height: 300px"><script type="x-shader/x-fragment">void main() { gl_FragColor = vec4(1.0); }</script></raylab-scene>`,

@@ -289,7 +289,8 @@ describe('hostile input: values and names', () => {
 
 describe('hostile input: sizes', () => {
   it('clamps ?size=8192x8192 on the path tracer to the pixel budget, says the size used, and renders', async () => {
-    const { page, log, ready } = await openDemo('pathtrace', '?size=8192x8192&t=0&spp=1');
+    // One bounce: the size is what is under test, and a frame of millions of paths is slow in software.
+    const { page, log, ready } = await openDemo('pathtrace', '?size=8192x8192&t=0&spp=1&bounces=1');
     expect(ready.errors).toEqual([]);
     // Three RGBA32F targets (48 bytes a pixel) within 256 MiB.
     expect(ready.width * ready.height).toBeLessThanOrEqual((256 * 1024 * 1024) / 48);
