@@ -246,7 +246,7 @@ export function refineSection(byDemo) {
     if (r.drag) {
       const ratio = r.drag.dragging / r.drag.still;
       out.push(
-        `A frame while a pointer drags it (drawn at 0.4 of each side) ${fmt(r.drag.dragging, 1)} ms against ${fmt(r.drag.still, 1)} ms still (the balanced preset, one sample): ${fmt(ratio, 2)}×, the goal "at most ¼" **${ratio <= 0.25 ? 'holds' : 'does not hold'}**. Each is the median of frames drawn for a change and waited for (1-pixel read), in alternating blocks.`,
+        `A frame while a pointer drags it (drawn at 0.35 of each side) ${fmt(r.drag.dragging, 1)} ms against ${fmt(r.drag.still, 1)} ms still (the balanced preset, one sample): ${fmt(ratio, 2)}×, the goal "at most ¼" **${ratio <= 0.25 ? 'holds' : 'does not hold'}**. Each is the median of frames drawn for a change and waited for (1-pixel read), in alternating blocks.`,
         '',
       );
     }

@@ -5,8 +5,8 @@ import { Pass } from './Pass.js';
 /** Samples a still scene gathers when idle and nothing asks for another count; the most it gathers. */
 export const DEFAULT_REFINE_SAMPLES = 16;
 export const MAX_REFINE_SAMPLES = 64;
-/** While the pointer drags a refined scene, it is drawn at this fraction of each side (16% of the pixels). */
-export const DRAFT_SCALE = 0.4; // a drag's frame at most a quarter of a still one's, with the pass's fixed costs
+/** While the pointer drags a refined scene, it is drawn at this fraction of each side (12% of the pixels). */
+export const DRAFT_SCALE = 0.35; // a drag's frame at most a quarter of a still one's, with the pass's fixed costs
 
 // The mean of the samples, as the scene wrote them (display-referred: no tone curve).
 const MEAN_SHADER = `

@@ -56,7 +56,7 @@ export class Stage {
   watchInput() {
     this.mouse.onChange = () => {
       if (!this.pass.reads(this.builtins.mouseNames)) return;
-      // A refined scene drafts at 0.4 of each side while dragged, and is drawn whole on release.
+      // A refined scene drafts at 0.35 of each side while dragged, and is drawn whole on release.
       this.scheduler.request(this.refiner && !this.mouse.dragging && this.drafted ? 'changed' : 'input');
     };
     this.mouse.attach(this.canvas);

@@ -133,7 +133,7 @@ describe('a scene draws only what it requires', () => {
     await plain.page.close();
   });
 
-  it('a refined scene drafts at 0.4 of each side while dragged, and is drawn whole on release', async () => {
+  it('a refined scene drafts at 0.35 of each side while dragged, and is drawn whole on release', async () => {
     const shot = await capturePage(browser, `${siteUrl}${demoPath('csg')}?size=160x90`, { keepOpen: true });
     const { page } = shot;
     const size = () => page.evaluate(() => [window.raylab.stage.canvas.width, window.raylab.stage.samples]);
@@ -146,7 +146,7 @@ describe('a scene draws only what it requires', () => {
     await new Promise((r) => setTimeout(r, 1000));
     const [released, samples] = await size();
     await page.close();
-    expect(dragged).toBe(64);
+    expect(dragged).toBe(56);
     expect([released, samples]).toEqual([160, 16]);
   });
 
