@@ -24,6 +24,7 @@ import {
   presets,
   refineSection,
   elementSection,
+  handoverSection,
 } from './sections.js';
 
 export { checkResults, costBreakdown, pareto, rowById } from './rows.js';
@@ -49,6 +50,7 @@ export function writeReport(results, dir, name = 'REPORT.md') {
   if (results.extra.firstframe) out.push(...firstFrameSection(results.extra.firstframe));
   if (results.extra.refine) out.push(...refineSection(results.extra.refine));
   if (results.extra.element) out.push(...elementSection(results.extra.element));
+  if (results.extra.handover) out.push(...handoverSection(results.extra.handover));
   fs.writeFileSync(path.join(dir, name), out.join('\n') + '\n');
 }
 

@@ -16,6 +16,7 @@ import { measurePathtrace } from './part-pathtrace.js';
 import { measureFirstFrame } from './part-firstframe.js';
 import { measureRefine } from './part-refine.js';
 import { measureElement } from './part-element.js';
+import { measureHandover } from './part-handover.js';
 import { ALL_DEMOS, SWEEP_DEMOS, sweepValues } from './plan.js';
 import { checkResults, writeReport } from './report.js';
 
@@ -93,6 +94,7 @@ try {
   if (part('firstframe')) results.extra.firstframe = await measureFirstFrame(bench);
   if (part('refine')) results.extra.refine = await measureRefine(bench);
   if (part('element')) results.extra.element = await measureElement(bench);
+  if (part('handover')) results.extra.handover = await measureHandover(bench);
 } finally {
   await browser.close();
   await site.close();

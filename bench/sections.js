@@ -269,7 +269,24 @@ export function elementSection(rows) {
     ...rows.map((r) => `| ${r.label} | ${fmt(r.ms, 1)} |`),
     '',
     `- Empty pass: the element takes ${ratio('element:empty', 'page:empty')}× its own canvas's time (copied: ${ratio('copy:empty', 'page:empty')}×); csg ${ratio('element:csg', 'page:csg')}× (copied: ${ratio('copy:csg', 'page:csg')}×). The goal "within 1.5×" **${verdict(ms['element:empty'] <= 1.5 * ms['page:empty'] && ms['element:csg'] <= 1.5 * ms['page:csg'])}**.`,
-    `- 40 elements take ${ratio('element:many', 'element:one-big')}× one element of the same pixels (copied: ${ratio('copy:many', 'copy:one-big')}×), ${fmt(ms['copy:many'] / ms['element:many'], 1)}× less time than copying them. The goal "grows with the pixels, not the count" **${verdict(ms['element:many'] <= 1.5 * ms['element:one-big'])}**: each element's frame still pays a fixed cost (${fmt((ms['element:many'] - ms['element:one-big']) / 39, 2)} ms here). Drawn and not shown, the 40 take ${fmt(ms['element:many-unshown'], 1)} ms: the rest is the hand-overs, each of which waits for its element's draw to finish, so that on this renderer the draws of a frame no longer overlap. Drawing every element into one atlas and handing it over once would need each scene's gl_FragCoord offset (a recompile of every scene, as the exporter's tiles do), and cropping the atlas per element is a copy again.`,
+    `- 40 elements take ${ratio('element:many', 'element:one-big')}× one element of the same pixels (copied: ${ratio('copy:many', 'copy:one-big')}×), ${fmt(ms['copy:many'] / ms['element:many'], 1)}× less time than copying them. The goal "grows with the pixels, not the count" **${verdict(ms['element:many'] <= 1.5 * ms['element:one-big'])}**: each element's frame still pays a fixed cost (${fmt((ms['element:many'] - ms['element:one-big']) / 39, 2)} ms here). Drawn and not shown, the 40 take ${fmt(ms['element:many-unshown'], 1)} ms: the rest is the hand-overs, ${fmt((ms['element:many'] - ms['element:many-unshown']) / 40, 2)} ms each: the browser's cost of showing a frame, which plain WebGL pays too (below).`,
+    '',
+  ];
+}
+
+/** Plain WebGL's ways of showing 40 small frames from one context: the browser's cost per frame shown. */
+export function handoverSection(rows) {
+  const ms = Object.fromEntries(rows.map((r) => [r.id, r.ms]));
+  return [
+    '### Showing many frames from one context, in plain WebGL',
+    '',
+    "40 frames of 80² of a one-line shader, each animation frame, waited for (a 1-pixel read): raylab's cost left out, to tell the browser's cost per frame shown from the element's. The median over 5 rounds of 20 frames, ways alternating (bench/part-handover.js).",
+    '',
+    '| way | ms a frame |',
+    '| --- | --- |',
+    ...rows.map((r) => `| ${r.label} | ${fmt(r.ms, 1)} |`),
+    '',
+    `- Handing each frame over as drawn costs ${fmt((ms['handover:each'] - ms['handover:draw']) / 40, 2)} ms a frame shown over drawing it; drawing all first and then handing each over costs ${fmt(ms['handover:deferred'] / ms['handover:each'], 2)}× as much, and cropping one atlas ${fmt(ms['handover:atlas-crop'] / ms['handover:each'], 2)}×. Only one page-wide canvas (${fmt(ms['handover:page-wide'] / ms['handover:draw'], 2)}× drawing alone) grows with the pixels and not the count, at its limits (docs/embedding.md).`,
     '',
   ];
 }
