@@ -1,7 +1,8 @@
 // The bench's `refine` part: progressive refinement of a still scene (src/runtime/Refiner)
-// against a 64-sample supersampled reference (the export of 64 samples), after 1, 4, 16 and
-// 64 idle frames, with the time each took from the change; beside the way of a fixed
-// supersampling, 4 samples every frame (the export of 4, timed as one frame's worth).
+// against a 64-sample supersampled reference (the export of 64 samples at the reference
+// preset), after 1, 4, 16 and 64 idle frames, with the time each took from the change, as it
+// ships (samples past the first one preset up) and as drawn (every sample balanced); beside
+// the way of a fixed supersampling, balanced's 4 samples every frame (the export of 4, timed).
 // Errors are RMSE over the canvas's 8-bit pixels (0..1).
 const DEMOS = ['primitives', 'csg'];
 const COUNTS = [1, 4, 16, 64];
@@ -36,31 +37,68 @@ async function refineRun(counts) {
     for (let i = 0; i < a.length; i += 4) for (let c = 0; c < 3; c++, n++) sum += ((a[i + c] - b[i + c]) / 255) ** 2;
     return Math.sqrt(sum / n);
   };
+  // The truth: 64 samples at the reference preset.
+  window.raylab.setQuality({ preset: 'reference' });
   const reference = (await exportPixels(64)).pixels;
+  window.raylab.setQuality({ preset: 'balanced' });
+  const stepped = stage.refinedDefines; // samples past the first one preset up (high)
+  // As drawn (every sample balanced): its refinement, and the fixed 4 samples every frame.
+  stage.refinedDefines = null;
+  await warm(); // the refinement's program, which the export's shares
+  await exportPixels(4);
   const fixed = await exportPixels(4);
-  const rows = [];
-  for (const count of counts) {
-    stage.refiner.target = count;
-    const done = new Promise((resolve) => {
-      const listener = ({ samples }) => {
-        if (samples < count) return;
-        stage.drawListeners.delete(listener);
-        resolve(canvasPixels()); // in the frame's task: the drawing buffer still holds it
-      };
-      stage.drawListeners.add(listener);
-    });
-    const started = performance.now();
-    stage.invalidate();
-    const pixels = await done;
-    rows.push({ samples: count, ms: performance.now() - started, rmse: rmse(pixels, reference) });
-  }
+  const asDrawn = await refineRows();
+  const asDrawnAtFixed = await refineFor(fixed.ms);
+  stage.refinedDefines = stepped;
+  await warm();
+  const rows = await refineRows();
   const atFixed = await refineFor(fixed.ms);
+  const scored = ({ pixels, ...rest }) => ({ ...rest, rmse: rmse(pixels, reference) });
   return {
-    rows,
+    rows: rows.map(scored),
+    asDrawn: asDrawn.map(scored),
     fixed: { samples: 4, ms: fixed.ms, rmse: rmse(fixed.pixels, reference) },
-    atFixed: { ...atFixed, rmse: rmse(atFixed.pixels, reference), pixels: undefined },
+    atFixed: scored(atFixed),
+    asDrawnAtFixed: scored(asDrawnAtFixed),
     drag: dragCost(),
   };
+
+  // The canvas after each count of samples, timed from the change that started it.
+  async function refineRows() {
+    const out = [];
+    for (const count of counts) {
+      stage.refiner.target = count;
+      const done = new Promise((resolve) => {
+        const listener = ({ samples }) => {
+          if (samples < count) return;
+          stage.drawListeners.delete(listener);
+          resolve(canvasPixels()); // in the frame's task: the drawing buffer still holds it
+        };
+        stage.drawListeners.add(listener);
+      });
+      const started = performance.now();
+      stage.invalidate();
+      const pixels = await done;
+      out.push({ samples: count, ms: performance.now() - started, pixels });
+    }
+    return out;
+  }
+
+  // Two samples, untimed and waited for: the refinement's program is compiled (and, in
+  // software, built at its first draw) before its rows are timed.
+  function warm() {
+    stage.refiner.target = 2;
+    return new Promise((resolve) => {
+      const listener = ({ samples }) => {
+        if (samples < 2) return;
+        stage.drawListeners.delete(listener);
+        canvasPixels();
+        resolve();
+      };
+      stage.drawListeners.add(listener);
+      stage.invalidate();
+    });
+  }
 
   // The canvas once `ms` have passed since a change, refining towards 64 samples.
   function refineFor(ms) {
@@ -109,13 +147,19 @@ export async function measureRefine(bench) {
     });
     await page.evaluate(() => window.raylab.ready);
     out[slug] = await page.evaluate(refineRun, COUNTS);
-    for (const r of out[slug].rows)
-      bench.log(`refine ${slug}: ${r.samples} samples in ${r.ms.toFixed(0)} ms, RMSE ${r.rmse.toExponential(2)}`);
-    const { fixed, atFixed, drag } = out[slug];
+    for (const [i, r] of out[slug].rows.entries()) {
+      const d = out[slug].asDrawn[i];
+      const as = `RMSE ${r.rmse.toExponential(2)} (as drawn: ${d.ms.toFixed(0)} ms, ${d.rmse.toExponential(2)})`;
+      bench.log(`refine ${slug}: ${r.samples} samples in ${r.ms.toFixed(0)} ms, ${as}`);
+    }
+    const { fixed, atFixed, asDrawnAtFixed, drag } = out[slug];
     bench.log(
       `refine ${slug}: 4 samples every frame, one frame ${fixed.ms.toFixed(0)} ms, RMSE ${fixed.rmse.toExponential(2)}`,
     );
     bench.log(`refine ${slug}: in that time ${atFixed.samples} samples, RMSE ${atFixed.rmse.toExponential(2)}`);
+    bench.log(
+      `refine ${slug}: as drawn ${asDrawnAtFixed.samples} samples, RMSE ${asDrawnAtFixed.rmse.toExponential(2)}`,
+    );
     bench.log(`refine ${slug}: a frame dragging ${drag.dragging.toFixed(1)} ms, still ${drag.still.toFixed(1)} ms`);
     await page.close();
   }

@@ -229,20 +229,38 @@ export function refineSection(byDemo) {
   const out = [
     '## Progressive refinement',
     '',
-    "A still scene refines while idle (src/runtime/Refiner): a sample at the pixel centres, then one jittered sample a frame. Each row is the canvas after N samples, timed from the change that started it, against a 64-sample supersampled reference (the export of 64 samples); beside it, the way of a fixed supersampling: 4 samples every frame (the export of 4, timed). RMSE over 8-bit pixels (0..1), at the bench's size, the balanced preset.",
+    "A still scene refines while idle (src/runtime/Refiner): a sample at the pixel centres, then one jittered sample a frame, the samples past the first one preset up (balanced refines at high: Stage.refinedDefines). Each row is the canvas after N samples, timed from the change that started it, against a 64-sample supersampled reference (the export of 64 samples at the reference preset); beside it, refinement as drawn (every sample balanced) and the way of a fixed supersampling: balanced's 4 samples every frame (the export of 4, timed). RMSE over 8-bit pixels (0..1), at the bench's size.",
     '',
   ];
   for (const [slug, r] of Object.entries(byDemo)) {
-    out.push(`### ${slug}`, '', '| samples | ms from the change | RMSE |', '| --- | --- | --- |');
-    for (const row of r.rows) out.push(`| ${row.samples} (refined) | ${fmt(row.ms, 0)} | ${exp(row.rmse)} |`);
-    out.push(`| 4 every frame | ${fmt(r.fixed.ms, 0)} a frame | ${exp(r.fixed.rmse)} |`, '');
+    const drawn = r.asDrawn ?? [];
+    out.push(
+      `### ${slug}`,
+      '',
+      '| samples | ms from the change | RMSE | as drawn: ms | as drawn: RMSE |',
+      '| --- | --- | --- | --- | --- |',
+    );
+    for (const [i, row] of r.rows.entries())
+      out.push(
+        `| ${row.samples} (refined) | ${fmt(row.ms, 0)} | ${exp(row.rmse)} | ${drawn[i] ? fmt(drawn[i].ms, 0) : '–'} | ${drawn[i] ? exp(drawn[i].rmse) : '–'} |`,
+      );
+    out.push(`| 4 every frame (balanced) | ${fmt(r.fixed.ms, 0)} a frame | ${exp(r.fixed.rmse)} | | |`, '');
     if (r.atFixed) {
       const closer = r.atFixed.rmse < r.fixed.rmse;
+      const asDrawn = r.asDrawnAtFixed
+        ? ` (as drawn: ${r.asDrawnAtFixed.samples} samples, RMSE ${exp(r.asDrawnAtFixed.rmse)})`
+        : '';
       out.push(
-        `At the wall time of one 4-sample frame (${fmt(r.fixed.ms, 0)} ms) refinement had ${r.atFixed.samples} samples, RMSE ${exp(r.atFixed.rmse)} against ${exp(r.fixed.rmse)}: the goal "closer to the reference" **${closer ? 'holds' : 'does not hold'}**.`,
+        `At the wall time of one 4-sample frame (${fmt(r.fixed.ms, 0)} ms) refinement had ${r.atFixed.samples} samples, RMSE ${exp(r.atFixed.rmse)}${asDrawn} against ${exp(r.fixed.rmse)}: the goal "closer to the reference" **${closer ? 'holds' : 'does not hold'}**.`,
         '',
       );
     }
+    const [last, lastDrawn] = [r.rows.at(-1), drawn.at(-1)];
+    if (lastDrawn)
+      out.push(
+        `One preset up: after ${last.samples} samples RMSE ${fmt(lastDrawn.rmse / last.rmse, 1)}× lower than refining as drawn, in ${fmt(last.ms / lastDrawn.ms, 2)}× the time.`,
+        '',
+      );
     if (r.drag) {
       const ratio = r.drag.dragging / r.drag.still;
       out.push(

@@ -68,15 +68,24 @@ export class Exporter {
     this.stage = stage;
     this.renderer = stage.renderer;
     this.pass = null;
+    this.linkedDefines = null;
   }
 
-  /** The export pass: the stage's shader with the offset, sharing the stage's uniform objects. */
-  link() {
+  /**
+   * The export pass: the stage's shader with the offset, sharing the stage's uniform objects;
+   * a still scene's samples past one with the defines its refinement uses (Stage.refinedDefines).
+   */
+  link(samples) {
     const { stage } = this;
     if (!stage.pass.source) throw new Error('the scene has no shader that compiled');
+    const defines =
+      samples > 1 && !stage.accumulator ? (stage.refinedDefines ?? stage.pass.defines) : stage.pass.defines;
+    if (this.pass && this.linkedDefines === defines) return;
+    this.pass?.dispose();
+    this.linkedDefines = defines;
     const uniforms = Object.assign(Object.create(null), stage.uniforms, { [OFFSET]: { value: [0, 0] } });
     this.pass = new Pass({ quad: stage.quad, uniforms, glslVersion: stage.pass.glslVersion });
-    const errors = this.pass.compile(this.renderer, offsetSource(stage.pass.source), stage.pass.defines);
+    const errors = this.pass.compile(this.renderer, offsetSource(stage.pass.source), defines);
     if (errors === null) throw new Error('the WebGL context is lost');
     if (errors.length) throw new Error(`the export shader did not compile: ${errors[0].message}`);
   }
@@ -93,7 +102,7 @@ export class Exporter {
     if (gl.isContextLost()) throw new Error('the WebGL context is lost');
     const side = Math.max(16, Math.min(Number.isFinite(tile) ? Math.round(tile) : EXPORT_TILE, maxSide(gl)));
     const samples = Number.isFinite(spp) ? Math.max(1, Math.min(4096, Math.round(spp))) : 1;
-    if (!this.pass) this.link();
+    this.link(samples);
     const image = new ImageData(width, height);
     const tiles = [];
     for (let y = 0; y < height; y += side)
@@ -229,6 +238,7 @@ export class Exporter {
   dispose() {
     this.pass?.dispose();
     this.pass = null;
+    this.linkedDefines = null;
   }
 }
 

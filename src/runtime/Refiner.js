@@ -56,15 +56,19 @@ export class Refiner {
     this.accumulator?.reset();
   }
 
-  /** The jittered pass: the stage's shader with gl_FragCoord offset, its uniforms shared; relinked when the shader changes. */
+  /**
+   * The jittered pass: the stage's shader with gl_FragCoord offset, its uniforms shared, with
+   * the defines refinement asks for (Stage.refinedDefines: one preset up); relinked when they change.
+   */
   link() {
     const { stage } = this;
-    const key = `${stage.pass.source}\n${JSON.stringify(stage.pass.defines)}`;
+    const defines = stage.refinedDefines ?? stage.pass.defines;
+    const key = `${stage.pass.source}\n${JSON.stringify(defines)}`;
     if (this.pass && this.linkedFrom === key) return true;
     this.pass?.dispose();
     const uniforms = Object.assign(Object.create(null), stage.uniforms, { raylabTileOffset: { value: [0, 0] } });
     this.pass = new Pass({ quad: stage.quad, uniforms, glslVersion: stage.pass.glslVersion });
-    const errors = this.pass.compile(stage.renderer, offsetSource(stage.pass.source), stage.pass.defines);
+    const errors = this.pass.compile(stage.renderer, offsetSource(stage.pass.source), defines);
     this.linkedFrom = errors?.length === 0 ? key : null;
     return this.linkedFrom !== null;
   }

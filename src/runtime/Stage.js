@@ -10,6 +10,7 @@ import { DRAFT_SCALE, Refiner } from './Refiner.js';
 import { quadGeometry } from './quad.js';
 import { Scheduler } from './Scheduler.js';
 import { errorWithoutPlace } from './shaderErrors.js';
+const floatBytesOf = (part) => part?.bytesPerPixel ?? 0; // float target bytes a pixel of a part that keeps them
 
 /**
  * The runtime: a Pass (the scene's fragment shader) drawn when its Scheduler says a frame is
@@ -21,7 +22,7 @@ export class Stage {
   /**
    * @param {HTMLCanvasElement} canvas its CSS size sets the frame's size
    * @param {object} options fragmentShader, uniforms, defines, glslVersion, output, accumulate,
-   *   builtins, maxPixelRatio, onErrors: see docs/runtime.md
+   *   builtins, maxPixelRatio, refine, refinedDefines, onErrors: see docs/runtime.md
    */
   constructor(canvas, options) {
     const { fragmentShader, uniforms, defines = {}, glslVersion = null, accumulate = null } = options;
@@ -49,7 +50,7 @@ export class Stage {
     this.clock = this.scheduler.clock;
     this.onContextRestored = () => this.restore();
     this.renderer.domElement.addEventListener('webglcontextrestored', this.onContextRestored);
-    this.setShader(fragmentShader, defines);
+    this.setShader(fragmentShader, defines, options.refinedDefines ?? null);
     this.watchInput();
   }
 
@@ -76,11 +77,13 @@ export class Stage {
   }
 
   /**
-   * Compiles `source` and, if it links, makes it the shader drawn; if not, the previous one
-   * keeps running. Uniform values and the clock are kept. @returns {object[]} errors ([]: linked)
+   * Compiles `source` and, if it links, makes it the shader drawn (`refined`: refinedDefines); if
+   * not, the previous one keeps running. Uniform values and the clock are kept. @returns {object[]} errors ([]: linked)
    */
-  setShader(source, defines = this.pass.defines) {
-    return this.linked(this.pass.compile(this.renderer, source, defines));
+  setShader(source, defines = this.pass.defines, refined = this.refinedDefines) {
+    const errors = this.pass.compile(this.renderer, source, defines);
+    if (!errors?.length) this.refinedDefines = refined;
+    return this.linked(errors);
   }
 
   /** After a compile: errors refused, or a new shader drawn; null (a lost context: later) changes nothing. */
@@ -204,10 +207,7 @@ export class Stage {
     this.drafted = Boolean(this.refiner?.active && this.mouse.dragging && this.pass.reads(this.builtins.mouseNames));
     const draft = this.drafted ? DRAFT_SCALE : 1;
     const ratio = Math.min(window.devicePixelRatio || 1, this.maxPixelRatio) * this.resolutionScale * draft;
-    const floatBytes =
-      (this.accumulator?.bytesPerPixel ?? 0) +
-      (this.prepasses?.bytesPerPixel ?? 0) +
-      (this.refiner?.bytesPerPixel ?? 0);
+    const floatBytes = floatBytesOf(this.accumulator) + floatBytesOf(this.prepasses) + floatBytesOf(this.refiner);
     const fixed = this.prepasses?.fixedBytes ?? 0;
     return bufferSizeFor(this.canvas, this.renderer.getContext(), ratio, pixelBudget(floatBytes, fixed));
   }

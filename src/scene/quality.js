@@ -118,6 +118,28 @@ export function sceneInputs(scene, state, extraDefines = {}) {
 }
 
 /**
+ * The preset a still scene's samples past the first are drawn at: the one the knob table's
+ * `refined` names for the preset shown (e.g. balanced → high), while the knobs sit exactly on
+ * a preset, compiled in, with no debug view; else null (as drawn).
+ */
+export function refinedPreset(quality, state) {
+  if (!quality?.refined || !state || state.live || (state.view ?? 'off') !== 'off') return null;
+  const shown = Object.keys(quality.presets).find((name) => samePreset(quality.presets[name], state.values));
+  const up = shown !== undefined && Object.hasOwn(quality.refined, shown) ? quality.refined[shown] : null;
+  return up && Object.hasOwn(quality.presets, up) ? up : null;
+}
+
+/** The defines of a still scene's samples past the first (Stage.refinedDefines; see refinedPreset), or null. */
+export function refinedDefines(scene, state, extraDefines = {}) {
+  const up = refinedPreset(scene.quality, state);
+  if (!up) return null;
+  return sceneInputs(scene, { ...state, values: { ...scene.quality.presets[up] } }, extraDefines).defines;
+}
+
+const samePreset = (preset, values) =>
+  Object.keys({ ...preset, ...values }).every((name) => Number(preset[name]) === Number(values[name]));
+
+/**
  * Recompiles `stage` with a scene's inputs for a knob state (see sceneInputs): the knob
  * uniforms and the accumulator's knobs first, then the shader. @returns {object[]} errors
  */
@@ -125,7 +147,7 @@ export function rebuildScene(stage, scene, state, extraDefines = {}) {
   const inputs = sceneInputs(scene, state, extraDefines);
   for (const [name, { value }] of Object.entries(inputs.uniforms)) stage.setUniform(name, value);
   applyStageKnobs(stage, scene.quality, state);
-  return stage.setShader(inputs.fragmentShader, inputs.defines);
+  return stage.setShader(inputs.fragmentShader, inputs.defines, refinedDefines(scene, state, extraDefines));
 }
 
 /** Sets the accumulator's side of the knobs that have one (`accumulator: 'samplesPerFrame'`). */

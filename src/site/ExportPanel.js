@@ -16,7 +16,7 @@ export class ExportPanel {
     this.stage = stage;
     this.name = name;
     this.controller = null;
-    this.gui = new GUI({ container, title: 'export', width: 260 }).close();
+    this.gui = new GUI({ container, title: 'export', width: 290 }).close();
     const s = (this.settings = { width: 1920, height: 1080, spp: 4, fps: 30, seconds: 4, progress: 'ready' });
     this.gui.add(s, 'width', 16, 8192, 1);
     this.gui.add(s, 'height', 16, 8192, 1);

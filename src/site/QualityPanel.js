@@ -1,4 +1,5 @@
 import GUI from 'lil-gui';
+import { refinedPreset } from '../scene/quality.js';
 
 /**
  * The quality panel of a demo page (lil-gui): preset, raw knobs, debug view, render scale,
@@ -17,9 +18,13 @@ export class QualityPanel {
    */
   constructor({ container, stage, quality, state, rebuild }) {
     this.stage = stage;
-    this.gui = new GUI({ container, title: 'quality', width: 260 });
-    this.readout = { timing: '…' };
+    this.gui = new GUI({ container, title: 'quality', width: 290 });
+    this.readout = { timing: '…', samples: '…' };
     this.gui.add(this.readout, 'timing').name('frame').disable().listen();
+    const samples = this.gui.add(this.readout, 'samples').name('samples').disable().listen();
+    samples.domElement.title = 'samples per pixel / the goal; a still scene draws those past the first at this preset';
+    this.showSamples = () => (this.readout.samples = samplesText(stage, refinedPreset(quality, state)));
+    stage.drawListeners.add(this.showSamples);
     if (quality) this.addKnobs(quality, state, rebuild);
     this.addResolution();
   }
@@ -110,7 +115,16 @@ export class QualityPanel {
   }
 
   dispose() {
+    this.stage.drawListeners.delete(this.showSamples);
     clearInterval(this.interval);
     this.gui.destroy();
   }
+}
+
+/** Samples per pixel so far and the goal; for a refined scene, the preset its samples past the first use. */
+function samplesText(stage, up) {
+  if (!stage.accumulator && !stage.refiner) return '1 · refinement off';
+  if (!stage.accumulator && !stage.refiner.active) return '1 · animated';
+  const preset = up && !stage.accumulator ? ` · ${up}` : '';
+  return `${stage.samples} / ${stage.targetSamples}${preset}${stage.converging ? '' : ' · done'}`;
 }

@@ -1,4 +1,4 @@
-import { applyStageKnobs, readQuality, rebuildScene, sceneInputs } from '../scene/quality.js';
+import { applyStageKnobs, readQuality, rebuildScene, refinedDefines, sceneInputs } from '../scene/quality.js';
 
 /**
  * What a demo page compiles: the scene's source (the bundle, then a hot-swapped or edited
@@ -24,6 +24,7 @@ export class DemoSource {
     return {
       fragmentShader,
       defines,
+      refinedDefines: refinedDefines(this.scene, this.state, this.extraDefines),
       uniforms: { ...this.demo.uniforms, ...inputs.uniforms },
       accumulate: this.demo.accumulate,
     };

@@ -653,6 +653,17 @@ void main() { gl_FragColor = vec4(mouse.xy / resolution, float(frame) / 255.0 + 
     expect(traced).toMatchObject({ samples: 5, errors: [] });
     await new Promise((r) => setTimeout(r, 400));
     expect(await page.evaluate(() => document.querySelectorAll('raylab-scene')[1].stats().samples)).toBe(5);
+    // A still demo refines to spp, its samples past the first one preset up (balanced: high's steps).
+    const [still] = await addScenes(
+      page,
+      `<raylab-scene demo="csg" time="1" spp="3" style="width: 48px; height: 27px"></raylab-scene>`,
+    );
+    expect(still).toMatchObject({ samples: 3, errors: [] });
+    const refinedSteps = () =>
+      page.evaluate(() => document.querySelectorAll('raylab-scene')[2].stage.refinedDefines?.RAYMARCH_STEPS ?? null);
+    expect(await refinedSteps()).toBe('192');
+    await page.evaluate(() => document.querySelectorAll('raylab-scene')[2].setAttribute('quality', 'high'));
+    expect(await refinedSteps()).toBe(null);
     expect(log.errors).toEqual([]);
     await page.close();
   });

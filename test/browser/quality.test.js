@@ -90,7 +90,35 @@ describe('quality presets, knobs and views', () => {
     await page.goto(`${siteUrl}${demoPath('csg')}`, { waitUntil: 'load' });
     await page.evaluate(() => window.raylab.ready);
     const titles = await page.$$eval('.lil-gui .lil-title', (list) => list.map((el) => el.textContent));
+    // The panel counts a refinement's samples, and says at which preset they are drawn.
+    await page.waitForFunction(() => !window.raylab.stage.converging, { timeout: 20_000 });
+    await new Promise((r) => setTimeout(r, 100)); // lil-gui's listen() redraws on its own frame
+    const readouts = await page.$$eval('.lil-gui input', (list) => list.map((el) => el.value));
     await page.close();
     expect(titles).toContain('quality');
+    expect(readouts).toContain('16 / 16 · high · done');
+  });
+  it("a still scene's samples past the first are drawn one preset up: balanced refined is high refined", async () => {
+    const refinedAt = async (query) => {
+      const shot = await capturePage(browser, csg(query), { keepOpen: true });
+      const steps = await shot.page.evaluate(() => window.raylab.stage.refinedDefines?.RAYMARCH_STEPS ?? null);
+      await shot.page.close();
+      expect(shot.problems).toEqual([]);
+      return { png: shot.png.data, steps, samples: shot.ready.samples };
+    };
+    const balanced = await refinedAt('spp=6');
+    const high = await refinedAt('quality=high&spp=6');
+    const moved = await refinedAt('steps=95&spp=6'); // a knob off the preset: refined as drawn
+    expect([balanced.steps, high.steps, moved.steps]).toEqual(['192', null, null]);
+    expect([balanced.samples, high.samples, moved.samples]).toEqual([6, 6, 6]);
+    // The same program draws all six samples of both: the same pixels.
+    expect(Buffer.compare(Buffer.from(balanced.png), Buffer.from(high.png))).toBe(0);
+    let differ = 0;
+    for (let i = 0; i < moved.png.length; i++) if (moved.png[i] !== balanced.png[i]) differ++;
+    expect(differ).toBeGreaterThan(0);
+    // One sample is the frame as drawn, at the preset asked for.
+    const single = await capturePage(browser, csg('spp=1'));
+    const drawn = await capturePage(browser, csg('refine=0'));
+    expect(Buffer.compare(Buffer.from(single.png.data), Buffer.from(drawn.png.data))).toBe(0);
   });
 });

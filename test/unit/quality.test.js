@@ -1,0 +1,50 @@
+import { describe, expect, it } from 'vitest';
+import { raymarchQuality } from '../../demos/raymarchQuality.js';
+import { refinedDefines } from '../../src/scene/quality.js';
+
+const scene = { fragmentShader: 'void main() {}', defines: { SCENE_CLIP: 1 }, quality: raymarchQuality };
+const state = (preset, more = {}) => ({
+  preset,
+  values: { ...raymarchQuality.presets[preset] },
+  live: false,
+  view: 'off',
+  ...more,
+});
+
+describe("a still scene's refined samples, one preset up", () => {
+  it("balanced refines at high and draft at balanced, the scene's own and extra defines kept", () => {
+    expect(refinedDefines(scene, state('balanced'), { EXTRA: '2' })).toMatchObject({
+      SCENE_CLIP: 1,
+      EXTRA: '2',
+      RAYMARCH_STEPS: '192',
+      RAYMARCH_MAX_STEPS: '192',
+      RAYMARCH_SHADOW_STEPS: '96',
+      RAYMARCH_AO_SAMPLES: '7',
+      RAYMARCH_VIEW: '0',
+    });
+    expect(refinedDefines(scene, state('draft'))).toMatchObject({ RAYMARCH_STEPS: '96', RAYMARCH_SHADOW_STEPS: '64' });
+  });
+
+  it('high and reference refine as drawn; so do knobs moved off every preset, live knobs and debug views', () => {
+    expect(refinedDefines(scene, state('high'))).toBeNull();
+    expect(refinedDefines(scene, state('reference'))).toBeNull();
+    const moved = state('balanced');
+    moved.values.steps = 90; // the panel edits values in place
+    expect(refinedDefines(scene, moved)).toBeNull();
+    expect(refinedDefines(scene, state('balanced', { live: true }))).toBeNull();
+    expect(refinedDefines(scene, state('balanced', { view: 'steps' }))).toBeNull();
+    // Values that happen to equal a preset are that preset, however they were set.
+    const setByHand = state('draft');
+    setByHand.values = { ...raymarchQuality.presets.balanced };
+    expect(refinedDefines(scene, setByHand)).toMatchObject({ RAYMARCH_STEPS: '192' });
+  });
+
+  it('a knob table without `refined`, or a scene without one, refines as drawn', () => {
+    const { refined, ...plain } = raymarchQuality;
+    expect(refined).toBeDefined();
+    expect(refinedDefines({ ...scene, quality: plain }, state('balanced'))).toBeNull();
+    expect(refinedDefines({ ...scene, quality: null }, null)).toBeNull();
+    const odd = { ...raymarchQuality, refined: { balanced: 'missing', toString: 'high' } };
+    expect(refinedDefines({ ...scene, quality: odd }, state('balanced'))).toBeNull();
+  });
+});
