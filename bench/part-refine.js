@@ -2,7 +2,7 @@
 // against a 64-sample supersampled reference (the export of 64 samples at the reference
 // preset), after 1, 4, 16 and 64 idle frames, with the time each took from the change, as it
 // ships (samples past the first one preset up) and as drawn (every sample balanced); beside
-// the way of a fixed supersampling, balanced's 4 samples every frame (the export of 4, timed).
+// the way of a fixed supersampling, balanced's 4 samples every frame (an export of 4, median of three).
 // Errors are RMSE over the canvas's 8-bit pixels (0..1).
 const DEMOS = ['primitives', 'csg'];
 const COUNTS = [1, 4, 16, 64];
@@ -46,7 +46,8 @@ async function refineRun(counts) {
   stage.refinedDefines = null;
   await warm(); // the refinement's program, which the export's shares
   await exportPixels(4);
-  const fixed = await exportPixels(4);
+  const fixes = [await exportPixels(4), await exportPixels(4), await exportPixels(4)];
+  const fixed = fixes.sort((a, b) => a.ms - b.ms)[1]; // the median of three
   const asDrawn = await refineRows();
   const asDrawnAtFixed = await refineFor(fixed.ms);
   stage.refinedDefines = stepped;

@@ -229,7 +229,7 @@ export function refineSection(byDemo) {
   const out = [
     '## Progressive refinement',
     '',
-    "A still scene refines while idle (src/runtime/Refiner): a sample at the pixel centres, then one jittered sample a frame, the samples past the first one preset up (balanced refines at high: Stage.refinedDefines). Each row is the canvas after N samples, timed from the change that started it, against a 64-sample supersampled reference (the export of 64 samples at the reference preset); beside it, refinement as drawn (every sample balanced) and the way of a fixed supersampling: balanced's 4 samples every frame (the export of 4, timed). RMSE over 8-bit pixels (0..1), at the bench's size.",
+    "A still scene refines while idle (src/runtime/Refiner): a sample at the pixel centres, then one jittered sample a frame, the samples past the first one preset up (balanced refines at high: Stage.refinedDefines). Each row is the canvas after N samples, timed from the change that started it, against a 64-sample supersampled reference (the export of 64 samples at the reference preset); beside it, refinement as drawn (every sample balanced) and the way of a fixed supersampling: balanced's 4 samples every frame (an export of 4, the median time of three). RMSE over 8-bit pixels (0..1), at the bench's size.",
     '',
   ];
   for (const [slug, r] of Object.entries(byDemo)) {
