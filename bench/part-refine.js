@@ -1,14 +1,17 @@
 // The bench's `refine` part: progressive refinement of a still scene (src/runtime/Refiner)
-// against a 64-sample supersampled reference (the export of 64 samples at the reference
-// preset), after 1, 4, 16 and 64 idle frames, with the time each took from the change, as it
-// ships (samples past the first one preset up) and as drawn (every sample balanced); beside
-// the way of a fixed supersampling, balanced's 4 samples every frame (an export of 4, median of three).
+// against a 256-sample supersampled reference (an export at the reference preset), after 1,
+// 4, 16 and 64 idle frames, with the time each took from the change (wall time: a sample a
+// display frame), as it ships (refined samples one preset up) and as drawn (every sample
+// balanced); beside the way of a fixed supersampling, balanced's 4 samples every frame (the
+// export of 4's image, timed as four one-sample frames shown at the next display frame).
+// On a small canvas, several samples a frame (where they fit the budget) against one.
 // Errors are RMSE over the canvas's 8-bit pixels (0..1).
 const DEMOS = ['primitives', 'csg'];
 const COUNTS = [1, 4, 16, 64];
+const REFERENCE_SAMPLES = 256;
 
 // In the page: refines to each count from a fresh change, reading the canvas right after.
-async function refineRun(counts) {
+async function refineRun(counts, REFERENCE_SAMPLES) {
   const { stage } = window.raylab;
   const exporter = await window.raylab.exporter();
   const gl = stage.renderer.getContext();
@@ -37,52 +40,100 @@ async function refineRun(counts) {
     for (let i = 0; i < a.length; i += 4) for (let c = 0; c < 3; c++, n++) sum += ((a[i + c] - b[i + c]) / 255) ** 2;
     return Math.sqrt(sum / n);
   };
-  // The truth: 64 samples at the reference preset.
+  // The display's frame, measured while nothing draws.
+  stage.refiner.target = 1;
+  await stage.nextFrame();
+  const interval = await displayInterval();
+  // The truth: more samples than any row gathers (so that not all its sample positions are
+  // theirs), at the reference preset.
   window.raylab.setQuality({ preset: 'reference' });
-  const reference = (await exportPixels(64)).pixels;
+  const reference = (await exportPixels(REFERENCE_SAMPLES)).pixels;
   window.raylab.setQuality({ preset: 'balanced' });
-  const stepped = stage.refinedDefines; // samples past the first one preset up (high)
+  const stepped = stage.refinedDefines; // refined samples one preset up (high)
   // As drawn (every sample balanced): its refinement, and the fixed 4 samples every frame.
   stage.refinedDefines = null;
   await warm(); // the refinement's program, which the export's shares
-  await exportPixels(4);
-  const fixes = [await exportPixels(4), await exportPixels(4), await exportPixels(4)];
-  const fixed = fixes.sort((a, b) => a.ms - b.ms)[1]; // the median of three
   const asDrawn = await refineRows();
-  const asDrawnAtFixed = await refineFor(fixed.ms);
+  const drag = dragCost();
+  // Four one-sample frames' time from the first one's start, shown at the display frame after.
+  const fixed = {
+    lowerMs: 4 * drag.still,
+    ms: Math.ceil((4 * drag.still) / interval) * interval,
+    pixels: (await exportPixels(4)).pixels,
+  };
+  const asDrawnAtFixed = await refineFor(fixed.ms, drag.still);
   stage.refinedDefines = stepped;
   await warm();
   const rows = await refineRows();
-  const atFixed = await refineFor(fixed.ms);
+  const atFixed = await refineFor(fixed.ms, drag.still);
+  // A row's time runs from the start of the change's frame (its end less a one-sample frame).
+  const timed = (list) => list.map(({ first, last, ...row }) => ({ ...row, ms: last - (first - drag.still) }));
   const scored = ({ pixels, ...rest }) => ({ ...rest, rmse: rmse(pixels, reference) });
   return {
-    rows: rows.map(scored),
-    asDrawn: asDrawn.map(scored),
-    fixed: { samples: 4, ms: fixed.ms, rmse: rmse(fixed.pixels, reference) },
+    rows: timed(rows).map(scored),
+    asDrawn: timed(asDrawn).map(scored),
+    fixed: { samples: 4, ms: fixed.ms, lowerMs: fixed.lowerMs, rmse: rmse(fixed.pixels, reference) },
+    interval,
     atFixed: scored(atFixed),
     asDrawnAtFixed: scored(asDrawnAtFixed),
-    drag: dragCost(),
+    drag,
+    referenceSamples: REFERENCE_SAMPLES,
   };
 
-  // The canvas after each count of samples, timed from the change that started it.
+  // From a change: each frame's end (ms from the invalidate call) and samples, until `done`;
+  // the canvas of the frames `keep` picks. The first frame and the kept ones are waited for.
+  function follow(target, done, keep) {
+    stage.refiner.target = target;
+    return new Promise((resolve) => {
+      const started = performance.now();
+      const frames = [];
+      const listener = ({ samples }) => {
+        const kept = keep(samples, performance.now() - started, frames);
+        const pixels = kept ? canvasPixels() : null; // in the frame's task: the buffer still holds it
+        if (!kept && frames.length === 0) gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, new Uint8Array(4));
+        frames.push({ t: performance.now() - started, samples, pixels });
+        if (!done(samples, frames)) return;
+        stage.drawListeners.delete(listener);
+        resolve(frames);
+      };
+      stage.drawListeners.add(listener);
+      stage.invalidate();
+    });
+  }
+
+  // The canvas after each count of samples: its frames' first and last ends.
   async function refineRows() {
     const out = [];
     for (const count of counts) {
-      stage.refiner.target = count;
-      const done = new Promise((resolve) => {
-        const listener = ({ samples }) => {
-          if (samples < count) return;
-          stage.drawListeners.delete(listener);
-          resolve(canvasPixels()); // in the frame's task: the drawing buffer still holds it
-        };
-        stage.drawListeners.add(listener);
-      });
-      const started = performance.now();
-      stage.invalidate();
-      const pixels = await done;
-      out.push({ samples: count, ms: performance.now() - started, pixels });
+      const frames = await follow(
+        count,
+        (samples) => samples >= count,
+        (samples) => samples >= count,
+      );
+      out.push({ samples: count, first: frames[0].t, last: frames.at(-1).t, pixels: frames.at(-1).pixels });
     }
     return out;
+  }
+
+  // The canvas shown `ms` after the change's frame began (its end less `still`): the last
+  // frame to end by then, refining towards 64 samples.
+  async function refineFor(ms, still) {
+    const since = (t, frames) => t - ((frames[0]?.t ?? t) - still);
+    const frames = await follow(
+      64,
+      (samples, list) => since(list.at(-1).t, list) > ms,
+      (samples, t, list) => since(t, list) <= ms,
+    );
+    const shown = frames.filter((f) => f.pixels && since(f.t, frames) <= ms).at(-1) ?? frames[0];
+    return { samples: shown.samples, ms: since(shown.t, frames), pixels: shown.pixels };
+  }
+
+  // The median time between animation frames: the display's frame.
+  async function displayInterval() {
+    const stamps = [];
+    for (let i = 0; i < 12; i++) stamps.push(await new Promise((resolve) => requestAnimationFrame(resolve)));
+    const gaps = stamps.slice(1).map((t, i) => t - stamps[i]);
+    return gaps.sort((a, b) => a - b)[gaps.length >> 1];
   }
 
   // Two samples, untimed and waited for: the refinement's program is compiled (and, in
@@ -95,21 +146,6 @@ async function refineRun(counts) {
         stage.drawListeners.delete(listener);
         canvasPixels();
         resolve();
-      };
-      stage.drawListeners.add(listener);
-      stage.invalidate();
-    });
-  }
-
-  // The canvas once `ms` have passed since a change, refining towards 64 samples.
-  function refineFor(ms) {
-    stage.refiner.target = 64;
-    return new Promise((resolve) => {
-      const started = performance.now();
-      const listener = ({ samples }) => {
-        if (performance.now() - started < ms) return;
-        stage.drawListeners.delete(listener);
-        resolve({ samples, ms: performance.now() - started, pixels: canvasPixels() });
       };
       stage.drawListeners.add(listener);
       stage.invalidate();
@@ -138,6 +174,40 @@ async function refineRun(counts) {
   }
 }
 
+// In the page: the time and frames to 64 samples from a change, at most `most` a frame; the
+// median of three.
+async function batchRun(most) {
+  const { stage } = window.raylab;
+  stage.refiner.maxPerFrame = most;
+  const runs = [];
+  for (let round = 0; round < 3; round++) {
+    stage.refiner.target = 64;
+    const [before, started] = [stage.framesDrawn, performance.now()];
+    stage.invalidate();
+    while (stage.framesDrawn === before || stage.converging) await stage.nextFrame();
+    runs.push({ ms: performance.now() - started, frames: stage.framesDrawn - before });
+  }
+  return runs.sort((a, b) => a.ms - b.ms)[1];
+}
+
+/** Several samples a frame against one, on csg at a sixteenth of the bench's pixels. */
+async function measureBatching(bench) {
+  const [w, h] = bench.size.map((n) => Math.round(n / 4));
+  const page = await bench.browser.newPage();
+  await page.goto(`${bench.site.url}demos/csg/?size=${w}x${h}&mouse=0.6,0.5`, { waitUntil: 'load' });
+  await page.evaluate(() => window.raylab.ready);
+  const out = { size: [w, h], one: null, many: null };
+  for (let round = 0; round < 2; round++) {
+    out.one = await page.evaluate(batchRun, 1);
+    out.many = await page.evaluate(batchRun, 8);
+  }
+  await page.close();
+  bench.log(
+    `refine batching csg ${w}x${h}: 64 samples in ${out.many.ms.toFixed(0)} ms over ${out.many.frames} frames, one a frame ${out.one.ms.toFixed(0)} ms`,
+  );
+  return out;
+}
+
 export async function measureRefine(bench) {
   const out = {};
   for (const slug of DEMOS) {
@@ -147,7 +217,7 @@ export async function measureRefine(bench) {
       waitUntil: 'load',
     });
     await page.evaluate(() => window.raylab.ready);
-    out[slug] = await page.evaluate(refineRun, COUNTS);
+    out[slug] = await page.evaluate(refineRun, COUNTS, REFERENCE_SAMPLES);
     for (const [i, r] of out[slug].rows.entries()) {
       const d = out[slug].asDrawn[i];
       const as = `RMSE ${r.rmse.toExponential(2)} (as drawn: ${d.ms.toFixed(0)} ms, ${d.rmse.toExponential(2)})`;
@@ -164,5 +234,6 @@ export async function measureRefine(bench) {
     bench.log(`refine ${slug}: a frame dragging ${drag.dragging.toFixed(1)} ms, still ${drag.still.toFixed(1)} ms`);
     await page.close();
   }
+  out.batching = await measureBatching(bench);
   return out;
 }

@@ -48,7 +48,7 @@ export function writeReport(results, dir, name = 'REPORT.md') {
   if (results.extra.export) out.push(...exportSection(results.extra.export));
   if (results.extra.pathtrace) out.push(...pathtraceSection(results.extra.pathtrace));
   if (results.extra.firstframe) out.push(...firstFrameSection(results.extra.firstframe));
-  if (results.extra.refine) out.push(...refineSection(results.extra.refine));
+  if (results.extra.refine) out.push(...refineSection(results.extra.refine, results.demos));
   if (results.extra.element) out.push(...elementSection(results.extra.element));
   if (results.extra.handover) out.push(...handoverSection(results.extra.handover));
   fs.writeFileSync(path.join(dir, name), out.join('\n') + '\n');

@@ -225,17 +225,20 @@ function firstFrameVerdict(rows) {
 }
 
 /** Progressive refinement against a fixed 4 samples every frame. */
-export function refineSection(byDemo) {
+export function refineSection(byDemo, demos = {}) {
   const out = [
     '## Progressive refinement',
     '',
-    "A still scene refines while idle (src/runtime/Refiner): a sample at the pixel centres, then one jittered sample a frame, the samples past the first one preset up (balanced refines at high: Stage.refinedDefines). Each row is the canvas after N samples, timed from the change that started it, against a 64-sample supersampled reference (the export of 64 samples at the reference preset); beside it, refinement as drawn (every sample balanced) and the way of a fixed supersampling: balanced's 4 samples every frame (an export of 4, the median time of three). RMSE over 8-bit pixels (0..1), at the bench's size.",
+    "A still scene refines while idle (src/runtime/Refiner): a sample at the pixel centres, then jittered samples, one a display frame or more where they fit the frame budget; once refining, every sample is drawn one preset up (balanced refines at high: Stage.refinedDefines). Each row is the canvas after N samples, in wall time from the start of the frame drawn for the change (its end less a one-sample frame), each frame shown at a display frame, against a supersampled reference: an export at the reference preset of more samples than any row has (so that not all of its sample positions are theirs). Beside it, refinement as drawn (every sample balanced), and the way of a fixed supersampling: balanced's 4 samples every frame, the export of 4's image, timed as four one-sample frames (drawing; it leaves out the sums) shown at the next display frame, as each refined frame is. RMSE over 8-bit pixels (0..1), at the bench's size.",
     '',
   ];
-  for (const [slug, r] of Object.entries(byDemo)) {
+  const { batching, ...refined } = byDemo;
+  for (const [slug, r] of Object.entries(refined)) {
     const drawn = r.asDrawn ?? [];
     out.push(
       `### ${slug}`,
+      '',
+      `Reference: ${r.referenceSamples ?? 64} samples.`,
       '',
       '| samples | ms from the change | RMSE | as drawn: ms | as drawn: RMSE |',
       '| --- | --- | --- | --- | --- |',
@@ -244,21 +247,28 @@ export function refineSection(byDemo) {
       out.push(
         `| ${row.samples} (refined) | ${fmt(row.ms, 0)} | ${exp(row.rmse)} | ${drawn[i] ? fmt(drawn[i].ms, 0) : '–'} | ${drawn[i] ? exp(drawn[i].rmse) : '–'} |`,
       );
-    out.push(`| 4 every frame (balanced) | ${fmt(r.fixed.ms, 0)} a frame | ${exp(r.fixed.rmse)} | | |`, '');
+    const lower = r.fixed.lowerMs === undefined ? '' : ` (drawing: ${fmt(r.fixed.lowerMs, 0)})`;
+    out.push(`| 4 every frame (balanced) | ${fmt(r.fixed.ms, 0)} a frame${lower} | ${exp(r.fixed.rmse)} | | |`, '');
     if (r.atFixed) {
       const closer = r.atFixed.rmse < r.fixed.rmse;
       const asDrawn = r.asDrawnAtFixed
         ? ` (as drawn: ${r.asDrawnAtFixed.samples} samples, RMSE ${exp(r.asDrawnAtFixed.rmse)})`
         : '';
+      const four = r.rows.find((row) => row.samples === 4);
+      const later = four
+        ? ` It has 4 samples at ${fmt(four.ms, 0)} ms (${fmt(four.ms / r.fixed.ms, 2)}× that time), RMSE ${exp(four.rmse)}: refinement shows a sample a display frame at best (${fmt(r.interval ?? 1000 / 60, 1)} ms), where the 4-sample frame draws four before it is shown.`
+        : '';
       out.push(
-        `At the wall time of one 4-sample frame (${fmt(r.fixed.ms, 0)} ms) refinement had ${r.atFixed.samples} samples, RMSE ${exp(r.atFixed.rmse)}${asDrawn} against ${exp(r.fixed.rmse)}: the goal "closer to the reference" **${closer ? 'holds' : 'does not hold'}**.`,
+        `At the wall time of one 4-sample frame (${fmt(r.fixed.ms, 0)} ms from the start of the change's frame) refinement showed ${r.atFixed.samples} samples, RMSE ${exp(r.atFixed.rmse)}${asDrawn} against ${exp(r.fixed.rmse)}: the goal "closer to the reference" **${closer ? 'holds' : 'does not hold'}**.${later}`,
         '',
       );
     }
     const [last, lastDrawn] = [r.rows.at(-1), drawn.at(-1)];
+    const presetMs = (id) => demos[slug]?.find((row) => row.id === id)?.ms;
+    const cost = presetMs('preset:high') / presetMs('preset:balanced');
     if (lastDrawn)
       out.push(
-        `One preset up: after ${last.samples} samples RMSE ${fmt(lastDrawn.rmse / last.rmse, 1)}× lower than refining as drawn, in ${fmt(last.ms / lastDrawn.ms, 2)}× the time.`,
+        `One preset up: after ${last.samples} samples RMSE ${fmt(lastDrawn.rmse / last.rmse, 1)}× lower than refining as drawn${Number.isFinite(cost) ? `, each sample ${fmt(cost, 2)}× the time (high's frame against balanced's, in the presets above; the wall times here are a display frame a sample either way)` : ''}.`,
         '',
       );
     if (r.drag) {
@@ -268,6 +278,15 @@ export function refineSection(byDemo) {
         '',
       );
     }
+  }
+  if (batching) {
+    const { size, one, many } = batching;
+    out.push(
+      '### Samples a frame',
+      '',
+      `On csg at ${size.join('×')} (a sixteenth of the pixels, where a sample takes a fraction of the frame budget), 64 samples from a change take ${fmt(many.ms, 0)} ms over ${many.frames} frames drawing several a frame where they fit 10 ms, against ${fmt(one.ms, 0)} ms over ${one.frames} frames at one a frame: ${fmt(one.ms / many.ms, 1)}× sooner, to the same pixels. At the sizes above a sample takes most of a display frame on this renderer, so refinement draws one a frame there.`,
+      '',
+    );
   }
   return out;
 }

@@ -113,7 +113,7 @@ export const raymarchQuality = {
     },
   },
   default: 'balanced',
-  // A still scene's samples past the first, one preset up: high costs 1.03–1.07× balanced's
+  // A still scene's refined samples, one preset up: high costs 1.03–1.07× balanced's
   // time at half its error (bench/REPORT.md); reference is left to those who ask for it.
   refined: { draft: 'balanced', balanced: 'high' },
   /** Debug views (RAYMARCH_VIEW, shaders/raymarch/debugView.glsl). */

@@ -28,6 +28,33 @@ export function offsetSource(source) {
 }
 
 /**
+ * The stage's shader with gl_FragCoord offset, sharing the stage's uniform objects, compiled
+ * with the first of `defineSets` that links. @returns {{ pass: Pass|null, defines: object|null,
+ * errors: object[]|null }} errors null: the context is lost
+ */
+export function offsetPass(stage, defineSets) {
+  let errors = [];
+  for (const defines of defineSets) {
+    const uniforms = Object.assign(Object.create(null), stage.uniforms, { [OFFSET]: { value: [0, 0] } });
+    const pass = new Pass({ quad: stage.quad, uniforms, glslVersion: stage.pass.glslVersion });
+    errors = pass.compile(stage.renderer, offsetSource(stage.pass.source), defines);
+    if (errors?.length === 0) return { pass, defines, errors };
+    pass.dispose();
+    if (errors === null) break;
+  }
+  return { pass: null, defines: null, errors };
+}
+
+/**
+ * The define sets a still scene's jittered samples try, in order: one preset up
+ * (Stage.refinedDefines) where the scene refines and has them, then those it is drawn with.
+ */
+export function refinedSets(stage) {
+  const up = stage.refiner?.active ? stage.refinedDefines : null;
+  return up ? [up, stage.pass.defines] : [stage.pass.defines];
+}
+
+/**
  * Sample k's offset in the pixel: the centre first, then the R2 sequence, so n samples are the
  * same wherever n is taken (an export of n samples, a refined canvas after n).
  */
@@ -68,26 +95,24 @@ export class Exporter {
     this.stage = stage;
     this.renderer = stage.renderer;
     this.pass = null;
-    this.linkedDefines = null;
+    this.linkedRefined = null;
   }
 
   /**
-   * The export pass: the stage's shader with the offset, sharing the stage's uniform objects;
-   * a still scene's samples past one with the defines its refinement uses (Stage.refinedDefines).
+   * The export pass (offsetPass), made once per export: more than one sample of a still scene
+   * is drawn as its refinement draws them (refinedSets), so an export of N is the canvas after N.
    */
   link(samples) {
     const { stage } = this;
     if (!stage.pass.source) throw new Error('the scene has no shader that compiled');
-    const defines =
-      samples > 1 && !stage.accumulator ? (stage.refinedDefines ?? stage.pass.defines) : stage.pass.defines;
-    if (this.pass && this.linkedDefines === defines) return;
+    const refined = samples > 1 && !stage.accumulator;
+    if (this.pass && this.linkedRefined === refined) return;
     this.pass?.dispose();
-    this.linkedDefines = defines;
-    const uniforms = Object.assign(Object.create(null), stage.uniforms, { [OFFSET]: { value: [0, 0] } });
-    this.pass = new Pass({ quad: stage.quad, uniforms, glslVersion: stage.pass.glslVersion });
-    const errors = this.pass.compile(this.renderer, offsetSource(stage.pass.source), defines);
+    const { pass, errors } = offsetPass(stage, refined ? refinedSets(stage) : [stage.pass.defines]);
+    this.pass = pass;
+    this.linkedRefined = pass ? refined : null;
     if (errors === null) throw new Error('the WebGL context is lost');
-    if (errors.length) throw new Error(`the export shader did not compile: ${errors[0].message}`);
+    if (!pass) throw new Error(`the export shader did not compile: ${errors[0]?.message}`);
   }
 
   /**
@@ -238,7 +263,7 @@ export class Exporter {
   dispose() {
     this.pass?.dispose();
     this.pass = null;
-    this.linkedDefines = null;
+    this.linkedRefined = null;
   }
 }
 

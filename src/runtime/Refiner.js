@@ -1,12 +1,15 @@
 import { Accumulator } from './Accumulator.js';
-import { jitter, offsetSource } from './Exporter.js';
-import { Pass } from './Pass.js';
+import { jitter, offsetPass, refinedSets } from './Exporter.js';
 
 /** Samples a still scene gathers when idle and nothing asks for another count; the most it gathers. */
 export const DEFAULT_REFINE_SAMPLES = 16;
 export const MAX_REFINE_SAMPLES = 64;
 /** While the pointer drags a refined scene, it is drawn at this fraction of each side (12% of the pixels). */
 export const DRAFT_SCALE = 0.35; // a drag's frame at most a quarter of a still one's, with the pass's fixed costs
+/** An idle frame on a page's own canvas draws up to this many samples while they fit FRAME_BUDGET_MS. */
+export const MAX_SAMPLES_PER_FRAME = 8;
+const FRAME_BUDGET_MS = 10; // of a 60 Hz frame's 16.7, the rest left to the page and the compositor
+const SETTLE_FRAMES = 3; // frames at one count before its times are judged (timer queries answer late)
 
 // The mean of the samples, as the scene wrote them (display-referred: no tone curve).
 const MEAN_SHADER = `
@@ -22,8 +25,10 @@ void main() {
  * samples and runs no buffers): a frame drawn for a change or input is one sample at the
  * pixel centres, as ever; while nothing changes, each further frame adds a sample at the
  * next offset in the pixel (Exporter's jitter: the centre, then R2) into float targets and
- * shows their mean, until the goal, then rests. Any change or input starts over. The scene
- * is assumed to write alpha 1 (the mean divides by the summed alpha).
+ * shows their mean, until the goal, then rests. Any change or input starts over. The
+ * jittered pass draws one preset up where the stage has refinedDefines, and once refining
+ * draws the centres again, so every sample in the mean is drawn alike. The scene is assumed
+ * to write alpha 1 (the mean divides by the summed alpha).
  */
 export class Refiner {
   constructor(stage) {
@@ -31,8 +36,12 @@ export class Refiner {
     this.accumulator = null;
     this.pass = null;
     this.linkedFrom = null;
+    this.steppedUp = false; // the jittered pass draws one preset up (Stage.refinedDefines)
     this.samples = 0;
     this.target = null; // samples to gather, when given (?spp, the spp attribute)
+    this.perFrame = 1;
+    this.maxPerFrame = MAX_SAMPLES_PER_FRAME;
+    this.framesAtCount = 0;
   }
 
   /** Whether the stage's scene is one to refine. */
@@ -41,8 +50,12 @@ export class Refiner {
     return !stage.accumulator && !stage.prepasses && stage.pass.source !== null && !stage.animated;
   }
 
-  /** Samples to gather: `target` if given; one under a frozen clock (captures stay as drawn); else the default; at most 64. */
+  /**
+   * Samples to gather: `target` if given; one under a frozen clock (captures stay as drawn);
+   * else the default; at most 64; one where this shader's jittered pass does not compile.
+   */
   goal(frozen) {
+    if (this.linkedFrom === this.key() && !this.pass) return 1;
     return Math.min(this.target ?? (frozen ? 1 : DEFAULT_REFINE_SAMPLES), MAX_REFINE_SAMPLES);
   }
 
@@ -53,24 +66,31 @@ export class Refiner {
   /** The frame just drawn at the pixel centres is sample 0. */
   reset() {
     this.samples = 1;
+    [this.perFrame, this.framesAtCount] = [1, 0]; // another view may cost another time
     this.accumulator?.reset();
   }
 
+  key() {
+    const { stage } = this;
+    return `${stage.pass.source}\n${JSON.stringify([stage.refinedDefines, stage.pass.defines])}`;
+  }
+
   /**
-   * The jittered pass: the stage's shader with gl_FragCoord offset, its uniforms shared, with
-   * the defines refinement asks for (Stage.refinedDefines: one preset up); relinked when they change.
+   * The jittered pass (Exporter's offsetPass), one preset up where that compiles, else as
+   * drawn (refinedSets); relinked when the shader or its defines change. Where neither
+   * compiles, the scene stays at one sample (goal), said once.
    */
   link() {
-    const { stage } = this;
-    const defines = stage.refinedDefines ?? stage.pass.defines;
-    const key = `${stage.pass.source}\n${JSON.stringify(defines)}`;
-    if (this.pass && this.linkedFrom === key) return true;
+    const key = this.key();
+    if (this.linkedFrom === key) return this.pass !== null;
     this.pass?.dispose();
-    const uniforms = Object.assign(Object.create(null), stage.uniforms, { raylabTileOffset: { value: [0, 0] } });
-    this.pass = new Pass({ quad: stage.quad, uniforms, glslVersion: stage.pass.glslVersion });
-    const errors = this.pass.compile(stage.renderer, offsetSource(stage.pass.source), defines);
-    this.linkedFrom = errors?.length === 0 ? key : null;
-    return this.linkedFrom !== null;
+    const sets = refinedSets(this.stage);
+    const { pass, defines, errors } = offsetPass(this.stage, sets);
+    this.pass = pass;
+    this.steppedUp = pass !== null && sets.length > 1 && defines === sets[0];
+    this.linkedFrom = errors === null ? null : key; // a lost context: again once restored
+    if (!pass && errors) console.warn(`raylab: no refinement, its pass did not compile: ${errors[0]?.message}`);
+    return pass !== null;
   }
 
   /**
@@ -91,7 +111,25 @@ export class Refiner {
     return false;
   }
 
-  /** One more sample, and the mean on the output. */
+  /**
+   * Samples this idle frame draws: doubled while the stage's frames take at most half the
+   * budget, halved past it. One in a shared context (its elements share one budget) and
+   * under adaptive resolution (which reads the same frame times); never past the goal.
+   */
+  samplesThisFrame() {
+    const { stage } = this;
+    if (stage.output.drawnByOwner || stage.adaptive.enabled) return 1;
+    const ms = stage.timer.median(2);
+    if (ms !== null && ++this.framesAtCount > SETTLE_FRAMES) {
+      const count =
+        ms * 2 <= FRAME_BUDGET_MS ? this.perFrame * 2 : ms > FRAME_BUDGET_MS ? this.perFrame / 2 : this.perFrame;
+      const next = Math.min(this.maxPerFrame, Math.max(1, count));
+      if (next !== this.perFrame) [this.perFrame, this.framesAtCount] = [next, 0];
+    }
+    return Math.max(1, Math.min(this.perFrame, this.maxPerFrame, stage.targetSamples - this.samples));
+  }
+
+  /** More samples (samplesThisFrame), and the mean on the output. */
   frame(width, height) {
     const { stage } = this;
     if (!this.link()) return stage.pass.draw(stage.renderer, null);
@@ -102,8 +140,9 @@ export class Refiner {
         offset.value = jitter(k);
         this.pass.draw(stage.renderer, target);
       });
+    const count = this.samplesThisFrame();
     if (this.accumulator.samples === 0) draw(0); // the centres again, now into the sum
-    draw(this.samples);
+    for (let i = 0; i < count; i++) draw(this.accumulator.samples);
     this.samples = this.accumulator.samples;
   }
 
@@ -119,5 +158,6 @@ export class Refiner {
     this.pass = null;
     this.accumulator = null;
     this.linkedFrom = null;
+    this.steppedUp = false;
   }
 }

@@ -77,11 +77,11 @@ export class Stage {
   }
 
   /**
-   * Compiles `source` and, if it links, makes it the shader drawn (`refined`: refinedDefines); if
-   * not, the previous one keeps running. Uniform values and the clock are kept. @returns {object[]} errors ([]: linked)
+   * Compiles `source` and, if it links, makes it the shader drawn (`refined`: refinedDefines, none with new defines);
+   * if not, the previous one keeps running. Uniform values and the clock are kept. @returns {object[]} errors ([]: linked)
    */
-  setShader(source, defines = this.pass.defines, refined = this.refinedDefines) {
-    const errors = this.pass.compile(this.renderer, source, defines);
+  setShader(source, defines, refined = defines === undefined ? this.refinedDefines : null) {
+    const errors = this.pass.compile(this.renderer, source, defines ?? this.pass.defines);
     if (!errors?.length) this.refinedDefines = refined;
     return this.linked(errors);
   }

@@ -118,7 +118,7 @@ export function sceneInputs(scene, state, extraDefines = {}) {
 }
 
 /**
- * The preset a still scene's samples past the first are drawn at: the one the knob table's
+ * The preset a still scene's refinement draws its samples at: the one the knob table's
  * `refined` names for the preset shown (e.g. balanced → high), while the knobs sit exactly on
  * a preset, compiled in, with no debug view; else null (as drawn).
  */
@@ -129,7 +129,7 @@ export function refinedPreset(quality, state) {
   return up && Object.hasOwn(quality.presets, up) ? up : null;
 }
 
-/** The defines of a still scene's samples past the first (Stage.refinedDefines; see refinedPreset), or null. */
+/** The defines of a still scene's refined samples (Stage.refinedDefines; see refinedPreset), or null. */
 export function refinedDefines(scene, state, extraDefines = {}) {
   const up = refinedPreset(scene.quality, state);
   if (!up) return null;

@@ -22,7 +22,7 @@ export class QualityPanel {
     this.readout = { timing: '…', samples: '…' };
     this.gui.add(this.readout, 'timing').name('frame').disable().listen();
     const samples = this.gui.add(this.readout, 'samples').name('samples').disable().listen();
-    samples.domElement.title = 'samples per pixel / the goal; a still scene draws those past the first at this preset';
+    samples.domElement.title = 'samples per pixel / the goal; the preset a still scene refines at';
     this.showSamples = () => (this.readout.samples = samplesText(stage, refinedPreset(quality, state)));
     stage.drawListeners.add(this.showSamples);
     if (quality) this.addKnobs(quality, state, rebuild);
@@ -121,10 +121,10 @@ export class QualityPanel {
   }
 }
 
-/** Samples per pixel so far and the goal; for a refined scene, the preset its samples past the first use. */
+/** Samples per pixel so far and the goal; for a refining scene drawn one preset up, that preset. */
 function samplesText(stage, up) {
   if (!stage.accumulator && !stage.refiner) return '1 · refinement off';
-  if (!stage.accumulator && !stage.refiner.active) return '1 · animated';
-  const preset = up && !stage.accumulator ? ` · ${up}` : '';
-  return `${stage.samples} / ${stage.targetSamples}${preset}${stage.converging ? '' : ' · done'}`;
+  if (!stage.accumulator && !stage.refiner.active) return `1 · ${stage.animated ? 'animated' : 'not refined'}`;
+  const stepped = up && !stage.accumulator && stage.refiner.steppedUp && stage.targetSamples > 1;
+  return `${stage.samples} / ${stage.targetSamples}${stepped ? ` · ${up}` : ''}${stage.converging ? '' : ' · done'}`;
 }

@@ -112,11 +112,15 @@ describe('a scene draws only what it requires', () => {
   it('a scene that does not read time draws once, refines to 16 samples a pixel, rests, and starts over on input it reads', async () => {
     const shot = await capturePage(browser, `${siteUrl}${demoPath('csg')}?size=160x90`, { keepOpen: true });
     const { page } = shot;
-    expect(await framesAfter(page, 1000)).toBe(16); // the first frame, then 15 jittered samples
+    // The first frame, then 15 jittered samples: one a frame, or more where they fit the budget.
+    const refined = await framesAfter(page, 1000);
+    expect(refined).toBeGreaterThan(1);
+    expect(refined).toBeLessThanOrEqual(16);
     expect(await page.evaluate(() => window.raylab.stage.samples)).toBe(16);
     await drag(page);
     const afterInput = await framesAfter(page, 1000);
-    expect(afterInput).toBeGreaterThan(16 + 15);
+    expect(afterInput).toBeGreaterThan(refined + 1);
+    expect(await page.evaluate(() => window.raylab.stage.samples)).toBe(16);
     expect(await framesAfter(page, 500)).toBe(afterInput);
     await page.close();
 
@@ -173,6 +177,35 @@ describe('a scene draws only what it requires', () => {
     let changed = 0;
     for (let i = 0; i < single.png.data.length; i++) if (single.png.data[i] !== shot.png.data[i]) changed++;
     expect(changed).toBeGreaterThan(200);
+  });
+
+  it('draws several samples a frame where they fit the frame budget, to the same pixels as one a frame', async () => {
+    const url = `${siteUrl}${demoPath('csg')}?t=1&size=32x18&mouse=0.6,0.5&spp=48`;
+    const batched = await capturePage(browser, url, { keepOpen: true });
+    expect(batched.ready).toMatchObject({ samples: 48, errors: [] });
+    const frames = await batched.page.evaluate(() => window.raylab.stage.framesDrawn);
+    // Again with one sample a frame, from a change: the same samples, summed in the same order.
+    const single = await batched.page.evaluate(async () => {
+      const { stage } = window.raylab;
+      stage.refiner.maxPerFrame = 1;
+      const before = stage.framesDrawn;
+      stage.invalidate();
+      while (stage.framesDrawn === before || stage.converging) await stage.nextFrame();
+      const gl = stage.renderer.getContext();
+      const pixels = new Uint8Array(32 * 18 * 4);
+      gl.readPixels(0, 0, 32, 18, gl.RGBA, gl.UNSIGNED_BYTE, pixels);
+      return { frames: stage.framesDrawn - before, samples: stage.samples, pixels: Array.from(pixels) };
+    });
+    await batched.page.close();
+    expect(frames).toBeLessThan(40);
+    expect(single).toMatchObject({ samples: 48 });
+    expect(single.frames).toBeGreaterThanOrEqual(48);
+    // readPixels rows run from the bottom, the capture's from the top.
+    let differ = 0;
+    for (let y = 0; y < 18; y++)
+      for (let i = 0; i < 32 * 4; i++)
+        if (single.pixels[y * 128 + i] !== batched.png.data[(17 - y) * 128 + i]) differ++;
+    expect(differ).toBe(0);
   });
 
   it('a scene that reads time keeps drawing while on screen, and a frozen clock stops it', async () => {

@@ -653,7 +653,7 @@ void main() { gl_FragColor = vec4(mouse.xy / resolution, float(frame) / 255.0 + 
     expect(traced).toMatchObject({ samples: 5, errors: [] });
     await new Promise((r) => setTimeout(r, 400));
     expect(await page.evaluate(() => document.querySelectorAll('raylab-scene')[1].stats().samples)).toBe(5);
-    // A still demo refines to spp, its samples past the first one preset up (balanced: high's steps).
+    // A still demo refines to spp, its samples drawn one preset up (balanced: high's steps).
     const [still] = await addScenes(
       page,
       `<raylab-scene demo="csg" time="1" spp="3" style="width: 48px; height: 27px"></raylab-scene>`,

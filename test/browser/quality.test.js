@@ -90,15 +90,18 @@ describe('quality presets, knobs and views', () => {
     await page.goto(`${siteUrl}${demoPath('csg')}`, { waitUntil: 'load' });
     await page.evaluate(() => window.raylab.ready);
     const titles = await page.$$eval('.lil-gui .lil-title', (list) => list.map((el) => el.textContent));
-    // The panel counts a refinement's samples, and says at which preset they are drawn.
-    await page.waitForFunction(() => !window.raylab.stage.converging, { timeout: 20_000 });
-    await new Promise((r) => setTimeout(r, 100)); // lil-gui's listen() redraws on its own frame
-    const readouts = await page.$$eval('.lil-gui input', (list) => list.map((el) => el.value));
+    // The panel counts a refinement's samples, and says at which preset they are drawn
+    // (lil-gui's listen() redraws the readout on its own animation frames).
+    const shown = (text) => [...document.querySelectorAll('.lil-gui input')].some((el) => el.value === text);
+    const readout = await page
+      .waitForFunction(shown, { timeout: 20_000 }, '16 / 16 · high · done')
+      .then(() => true)
+      .catch(() => page.$$eval('.lil-gui input', (list) => list.map((el) => el.value).join(' | ')));
     await page.close();
     expect(titles).toContain('quality');
-    expect(readouts).toContain('16 / 16 · high · done');
+    expect(readout).toBe(true);
   });
-  it("a still scene's samples past the first are drawn one preset up: balanced refined is high refined", async () => {
+  it("a still scene's refined samples are drawn one preset up: balanced refined is high refined", async () => {
     const refinedAt = async (query) => {
       const shot = await capturePage(browser, csg(query), { keepOpen: true });
       const steps = await shot.page.evaluate(() => window.raylab.stage.refinedDefines?.RAYMARCH_STEPS ?? null);
@@ -120,5 +123,39 @@ describe('quality presets, knobs and views', () => {
     const single = await capturePage(browser, csg('spp=1'));
     const drawn = await capturePage(browser, csg('refine=0'));
     expect(Buffer.compare(Buffer.from(single.png.data), Buffer.from(drawn.png.data))).toBe(0);
+  });
+  it('exports more than one sample one preset up only where the scene refines; a preset up that fails refines as drawn', async () => {
+    // The export of 2 with and without the stage's refinedDefines: the same where the scene
+    // does not refine (blend reads time), different where it does (csg).
+    const exportsAgree = async (slug) => {
+      const page = await browser.newPage();
+      await page.goto(`${siteUrl}${demoPath(slug)}?t=1&size=96x54&mouse=0.6,0.5`, { waitUntil: 'load' });
+      const same = await page.evaluate(async () => {
+        const { stage } = window.raylab;
+        await window.raylab.ready;
+        const exporter = await window.raylab.exporter();
+        const pixels = async () => new Uint8Array(await (await exporter.snapshot(stage, { spp: 2 })).arrayBuffer());
+        const up = await pixels();
+        stage.refinedDefines = null;
+        const drawn = await pixels();
+        return up.length === drawn.length && up.every((v, i) => v === drawn[i]);
+      });
+      await page.close();
+      return same;
+    };
+    expect(await exportsAgree('blend')).toBe(true);
+    expect(await exportsAgree('csg')).toBe(false);
+
+    const shot = await capturePage(browser, csg('refine=1'), { keepOpen: true });
+    const result = await shot.page.evaluate(async () => {
+      const { stage } = window.raylab;
+      stage.refinedDefines = { ...stage.refinedDefines, RAYMARCH_STEPS: 'not a number (' };
+      stage.refiner.target = 4;
+      stage.invalidate();
+      while (stage.converging) await stage.nextFrame();
+      return { samples: stage.samples, steppedUp: stage.refiner.steppedUp };
+    });
+    await shot.page.close();
+    expect(result).toEqual({ samples: 4, steppedUp: false });
   });
 });
