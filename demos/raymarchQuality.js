@@ -113,8 +113,8 @@ export const raymarchQuality = {
     },
   },
   default: 'balanced',
-  // A still scene's refined samples, one preset up: high costs 1.03–1.07× balanced's
-  // time at half its error (bench/REPORT.md); reference is left to those who ask for it.
+  // A still scene's refined samples, one preset up: high costs about balanced's time at
+  // half its error (bench/REPORT.md); reference is left to those who ask for it.
   refined: { draft: 'balanced', balanced: 'high' },
   /** Debug views (RAYMARCH_VIEW, shaders/raymarch/debugView.glsl). */
   views: { off: 0, steps: 1, misses: 2, normals: 3, depth: 4, raw: 5 },
