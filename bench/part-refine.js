@@ -1,11 +1,11 @@
 // The bench's `refine` part: progressive refinement of a still scene (src/runtime/Refiner)
 // against a 256-sample supersampled reference (an export at the reference preset), after 1,
-// 4, 16 and 64 idle frames, with the time each took from the change (wall time: a sample a
-// display frame), as it ships (refined samples one preset up) and as drawn (every sample
-// balanced); beside the way of a fixed supersampling, balanced's 4 samples every frame (the
-// export of 4's image, timed as four one-sample frames shown at the next display frame).
-// On a small canvas, several samples a frame (where they fit the budget) against one.
-// Errors are RMSE over the canvas's 8-bit pixels (0..1).
+// 4, 16 and 64 samples, in wall time from the start of the frame drawn for the change, as
+// it ships (refined samples one preset up) and as drawn (every sample balanced); beside the
+// way of a fixed supersampling, balanced's 4 samples every frame (the export of 4's image,
+// timed as four one-sample frames shown at the next display frame). On a small canvas,
+// several samples a frame (where they fit the budget) against one. Errors are RMSE over the
+// canvas's 8-bit pixels (0..1).
 const DEMOS = ['primitives', 'csg'];
 const COUNTS = [1, 4, 16, 64];
 const REFERENCE_SAMPLES = 256;
@@ -26,13 +26,11 @@ async function refineRun(counts, REFERENCE_SAMPLES) {
     return flipped;
   };
   const exportPixels = async (spp) => {
-    const started = performance.now();
     const image = await exporter.snapshot(stage, { spp });
-    const ms = performance.now() - started;
     const bitmap = await createImageBitmap(image);
     const context = Object.assign(document.createElement('canvas'), { width, height }).getContext('2d');
     context.drawImage(bitmap, 0, 0);
-    return { pixels: context.getImageData(0, 0, width, height).data, ms };
+    return { pixels: context.getImageData(0, 0, width, height).data };
   };
   const rmse = (a, b) => {
     let sum = 0;

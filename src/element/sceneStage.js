@@ -1,6 +1,6 @@
 import { Stage } from '../runtime/Stage.js';
 import { SharedOutput } from '../runtime/outputs.js';
-import { applyStageKnobs, refinedDefines, sceneInputs } from '../scene/quality.js';
+import { applyStageKnobs, sceneInputs } from '../scene/quality.js';
 import { raymarchQuality } from '../../demos/raymarchQuality.js';
 import { parseDpr, parseQuality } from './attributes.js';
 import { shadertoyInputs } from './shadertoy.js';
@@ -20,13 +20,12 @@ export function qualityState(element, scene) {
 /** A Stage for `element`'s scene, drawn in the shared context's `renderer`, with its quality preset. */
 export function createStage(element, scene, renderer) {
   const { table, state } = qualityState(element, scene);
-  const tabled = { ...scene, quality: table };
-  const inputs = sceneInputs(tabled, state);
+  const inputs = sceneInputs({ ...scene, quality: table }, state);
   const toy = scene.shadertoy ? shadertoyInputs() : null;
   const stage = new Stage(element.canvas, {
     fragmentShader: inputs.fragmentShader,
     defines: inputs.defines,
-    refinedDefines: refinedDefines(tabled, state),
+    refinedDefines: inputs.refinedDefines,
     uniforms: { ...scene.uniforms, ...toy?.uniforms, ...inputs.uniforms },
     glslVersion: scene.glslVersion ?? null,
     accumulate: scene.accumulate ?? null,

@@ -36,6 +36,7 @@ export class Refiner {
     this.accumulator = null;
     this.pass = null;
     this.linkedFrom = null;
+    this.keyOf = null;
     this.steppedUp = false; // the jittered pass draws one preset up (Stage.refinedDefines)
     this.samples = 0;
     this.target = null; // samples to gather, when given (?spp, the spp attribute)
@@ -70,9 +71,14 @@ export class Refiner {
     this.accumulator?.reset();
   }
 
+  /** What the jittered pass is linked from: the shader and both define sets, as text made once per change of them. */
   key() {
-    const { stage } = this;
-    return `${stage.pass.source}\n${JSON.stringify([stage.refinedDefines, stage.pass.defines])}`;
+    const { source, defines } = this.stage.pass;
+    const refined = this.stage.refinedDefines;
+    const c = this.keyOf;
+    if (c?.source !== source || c.defines !== defines || c.refined !== refined)
+      this.keyOf = { source, defines, refined, key: `${source}\n${JSON.stringify([refined, defines])}` };
+    return this.keyOf.key;
   }
 
   /**

@@ -101,19 +101,22 @@ export function qualityDefines(quality, values, { live = false, view = 'off' } =
 
 /**
  * What a scene compiles with: its source (knob uniforms declared on top), its defines (the
- * scene's own, then the quality knobs', then `extraDefines`) and the knob uniforms. Without
- * a knob table (or without a state) the scene compiles as it is.
+ * scene's own, then the quality knobs', then `extraDefines`), the knob uniforms, and the
+ * defines of its refined samples (refinedDefines). Without a knob table (or without a state)
+ * the scene compiles as it is.
  * @param {{ fragmentShader: string, defines?: object, quality?: object|null }} scene
  * @param {{ values: object, live?: boolean, view?: string }|null} state
  */
 export function sceneInputs(scene, state, extraDefines = {}) {
   const { fragmentShader, defines = {}, quality = null } = scene;
-  if (!quality || !state) return { fragmentShader, defines: { ...defines, ...extraDefines }, uniforms: {} };
+  if (!quality || !state)
+    return { fragmentShader, defines: { ...defines, ...extraDefines }, uniforms: {}, refinedDefines: null };
   const q = qualityDefines(quality, state.values, { live: state.live, view: state.view });
   return {
     fragmentShader: q.declarations ? `${q.declarations}\n${fragmentShader}` : fragmentShader,
     defines: { ...defines, ...q.defines, ...extraDefines },
     uniforms: q.uniforms,
+    refinedDefines: refinedDefines(scene, state, extraDefines),
   };
 }
 
@@ -133,7 +136,8 @@ export function refinedPreset(quality, state) {
 export function refinedDefines(scene, state, extraDefines = {}) {
   const up = refinedPreset(scene.quality, state);
   if (!up) return null;
-  return sceneInputs(scene, { ...state, values: { ...scene.quality.presets[up] } }, extraDefines).defines;
+  const q = qualityDefines(scene.quality, scene.quality.presets[up], { view: state.view });
+  return { ...scene.defines, ...q.defines, ...extraDefines };
 }
 
 const samePreset = (preset, values) =>
@@ -147,7 +151,7 @@ export function rebuildScene(stage, scene, state, extraDefines = {}) {
   const inputs = sceneInputs(scene, state, extraDefines);
   for (const [name, { value }] of Object.entries(inputs.uniforms)) stage.setUniform(name, value);
   applyStageKnobs(stage, scene.quality, state);
-  return stage.setShader(inputs.fragmentShader, inputs.defines, refinedDefines(scene, state, extraDefines));
+  return stage.setShader(inputs.fragmentShader, inputs.defines, inputs.refinedDefines);
 }
 
 /** Sets the accumulator's side of the knobs that have one (`accumulator: 'samplesPerFrame'`). */

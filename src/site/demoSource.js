@@ -1,4 +1,4 @@
-import { applyStageKnobs, readQuality, rebuildScene, refinedDefines, sceneInputs } from '../scene/quality.js';
+import { applyStageKnobs, readQuality, rebuildScene, sceneInputs } from '../scene/quality.js';
 
 /**
  * What a demo page compiles: the scene's source (the bundle, then a hot-swapped or edited
@@ -20,11 +20,11 @@ export class DemoSource {
   /** The Stage's options for the first compile. */
   stageOptions() {
     const inputs = sceneInputs(this.scene, this.state, this.extraDefines);
-    const { fragmentShader, defines } = inputs;
+    const { fragmentShader, defines, refinedDefines } = inputs;
     return {
       fragmentShader,
       defines,
-      refinedDefines: refinedDefines(this.scene, this.state, this.extraDefines),
+      refinedDefines,
       uniforms: { ...this.demo.uniforms, ...inputs.uniforms },
       accumulate: this.demo.accumulate,
     };
