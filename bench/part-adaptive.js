@@ -41,7 +41,7 @@ async function pageAdaptive(target) {
     tail,
     withinBand: tail.filter((ms) => ms >= 0.8 * target && ms <= 1.2 * target).length / tail.length,
     finalScale: stage.resolutionScale,
-    pinned: stage.adaptive.pinned,
+    pinned: stage.stats().adaptive.pinned,
     timing: stage.timer.source,
   };
 }
@@ -52,7 +52,7 @@ export async function measureAdaptive(bench) {
   const page = await browser.newPage();
   await page.setViewport({ width: 1024, height: 768, deviceScaleFactor: 1 });
   const [w, h] = [bench.size[0] * 2, bench.size[1] * 2];
-  await page.goto(`${site.url}test/fixtures/empty/?t=1&size=${w}x${h}`, { waitUntil: 'load' });
+  await page.goto(`${site.url}fixtures/empty/?t=1&size=${w}x${h}`, { waitUntil: 'load' });
   await page.evaluate(() => window.raylab.ready);
   const empty = await timeShader(page, 30);
   const target = 3 * empty.ms;

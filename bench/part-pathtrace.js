@@ -39,9 +39,9 @@ const REFERENCE = { preset: 'balanced', values: { mis: 1, clamp: 0, spf: 4, lds:
 
 // In the page: gathers samples (until `count`, or for `ms`), returns the mean radiance and the time.
 async function gather({ preset, values, count, ms }) {
-  const { stage, setQuality } = window.raylab;
+  const { stage, setQuality, profile } = window.raylab;
   setQuality({ preset, values });
-  stage.accumulator.target = 1 << 30;
+  stage.setTargetSamples(1 << 30);
   stage.invalidate();
   await stage.nextFrame(); // links, and starts the accumulation over
   stage.invalidate();
@@ -50,9 +50,7 @@ async function gather({ preset, values, count, ms }) {
   while ((count === undefined || stage.samples < count) && (ms === undefined || performance.now() - started < ms))
     await stage.nextFrame();
   const elapsed = performance.now() - started;
-  const target = stage.accumulator.targets[1]; // the newest sum (Accumulator.frame rotates them)
-  const sums = new Float32Array(target.width * target.height * 4);
-  stage.renderer.readRenderTargetPixels(target, 0, 0, target.width, target.height, sums);
+  const { sums } = (await profile()).readSums(stage);
   const mean = [];
   for (let i = 0; i < sums.length; i += 4)
     for (let c = 0; c < 3; c++) mean.push(sums[i + 3] > 0 ? sums[i + c] / sums[i + 3] : 0);

@@ -39,7 +39,7 @@ async function refineRun(counts, REFERENCE_SAMPLES) {
     return Math.sqrt(sum / n);
   };
   // The display's frame, measured while nothing draws.
-  stage.refiner.target = 1;
+  stage.setTargetSamples(1);
   await stage.nextFrame();
   const interval = await displayInterval();
   // The truth: more samples than any row gathers (so that not all its sample positions are
@@ -49,7 +49,7 @@ async function refineRun(counts, REFERENCE_SAMPLES) {
   window.raylab.setQuality({ preset: 'balanced' });
   const stepped = stage.refinedDefines; // refined samples one preset up (high)
   // As drawn (every sample balanced): its refinement, and the fixed 4 samples every frame.
-  stage.refinedDefines = null;
+  stage.setRefinedDefines(null);
   await warm(); // the refinement's program, which the export's shares
   const asDrawn = await refineRows();
   const drag = dragCost();
@@ -60,7 +60,7 @@ async function refineRun(counts, REFERENCE_SAMPLES) {
     pixels: (await exportPixels(4)).pixels,
   };
   const asDrawnAtFixed = await refineFor(fixed.ms, drag.still);
-  stage.refinedDefines = stepped;
+  stage.setRefinedDefines(stepped);
   await warm();
   const rows = await refineRows();
   const atFixed = await refineFor(fixed.ms, drag.still);
@@ -81,7 +81,7 @@ async function refineRun(counts, REFERENCE_SAMPLES) {
   // From a change: each frame's end (ms from the invalidate call) and samples, until `done`;
   // the canvas of the frames `keep` picks. The first frame and the kept ones are waited for.
   function follow(target, done, keep) {
-    stage.refiner.target = target;
+    stage.setTargetSamples(target);
     return new Promise((resolve) => {
       const started = performance.now();
       const frames = [];
@@ -91,10 +91,10 @@ async function refineRun(counts, REFERENCE_SAMPLES) {
         if (!kept && frames.length === 0) gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, new Uint8Array(4));
         frames.push({ t: performance.now() - started, samples, pixels });
         if (!done(samples, frames)) return;
-        stage.drawListeners.delete(listener);
+        off();
         resolve(frames);
       };
-      stage.drawListeners.add(listener);
+      const off = stage.onDraw(listener);
       stage.invalidate();
     });
   }
@@ -137,15 +137,15 @@ async function refineRun(counts, REFERENCE_SAMPLES) {
   // Two samples, untimed and waited for: the refinement's program is compiled (and, in
   // software, built at its first draw) before its rows are timed.
   function warm() {
-    stage.refiner.target = 2;
+    stage.setTargetSamples(2);
     return new Promise((resolve) => {
       const listener = ({ samples }) => {
         if (samples < 2) return;
-        stage.drawListeners.delete(listener);
+        off();
         canvasPixels();
         resolve();
       };
-      stage.drawListeners.add(listener);
+      const off = stage.onDraw(listener);
       stage.invalidate();
     });
   }
@@ -176,10 +176,10 @@ async function refineRun(counts, REFERENCE_SAMPLES) {
 // median of three.
 async function batchRun(most) {
   const { stage } = window.raylab;
-  stage.refiner.maxPerFrame = most;
+  stage.setSampling({ maxPerFrame: most });
   const runs = [];
   for (let round = 0; round < 3; round++) {
-    stage.refiner.target = 64;
+    stage.setTargetSamples(64);
     const [before, started] = [stage.framesDrawn, performance.now()];
     stage.invalidate();
     while (stage.framesDrawn === before || stage.converging) await stage.nextFrame();

@@ -1,7 +1,7 @@
 // The report's sections other than the findings: the header (machine, method), presets and
 // baselines, each demo's table and frame-cost table, the depth-range scene's tables and the
 // multipass frame.
-import { raymarchQuality } from '../demos/raymarchQuality.js';
+import { raymarchQuality } from '../shaders/raymarch/quality.js';
 import { costBreakdown, exp, fmt, pareto, pct, rowById } from './rows.js';
 
 const presetText = (p) =>

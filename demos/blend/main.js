@@ -1,4 +1,4 @@
 import fragmentShader from './scene.glsl';
-import { raymarchQuality } from '../raymarchQuality.js';
+import { raymarchQuality } from '../../shaders/raymarch/quality.js';
 
 export default { name: 'blend', fragmentShader, quality: raymarchQuality };

@@ -19,14 +19,12 @@
  */
 
 import { SHARE_PREFIX, hasSharedSource } from './sharePrefix.js';
+import { MAX_SHARE_PAYLOAD_CHARS, MAX_SHARE_SOURCE_BYTES } from '../runtime/limits.js';
 
 export { SHARE_PREFIX, hasSharedSource };
 
-/** The largest source a link may carry, in bytes of UTF-8 once expanded: 64 KiB. */
-export const MAX_SOURCE_BYTES = 64 * 1024;
-
-/** The largest payload read from a hash: base64 of 64 KiB compressed, rounded up. */
-export const MAX_PAYLOAD_CHARS = Math.ceil((MAX_SOURCE_BYTES * 4) / 3) + 4;
+// The caps (src/runtime/limits.js): the source a link may carry, and the payload read from a hash.
+export { MAX_SHARE_SOURCE_BYTES as MAX_SOURCE_BYTES, MAX_SHARE_PAYLOAD_CHARS as MAX_PAYLOAD_CHARS };
 
 /** Input fed to the inflater at a time: at most ~264 KiB of output can queue up behind it. */
 export const INFLATE_SLICE_BYTES = 256;
@@ -47,12 +45,14 @@ export class ShareLinkError extends Error {
 /**
  * @param {string} source the scene source
  * @returns {Promise<string>} the hash, `#glsl=...`
- * @throws {ShareLinkError} when the source is over MAX_SOURCE_BYTES
+ * @throws {ShareLinkError} when the source is over MAX_SHARE_SOURCE_BYTES
  */
 export async function encodeShareHash(source) {
   const bytes = new TextEncoder().encode(source);
-  if (bytes.length > MAX_SOURCE_BYTES) {
-    throw new ShareLinkError(`the source is ${bytes.length} bytes; a share link carries at most ${MAX_SOURCE_BYTES}`);
+  if (bytes.length > MAX_SHARE_SOURCE_BYTES) {
+    throw new ShareLinkError(
+      `the source is ${bytes.length} bytes; a share link carries at most ${MAX_SHARE_SOURCE_BYTES}`,
+    );
   }
   const stream = new Blob([bytes]).stream().pipeThrough(new CompressionStream('deflate-raw'));
   const deflated = new Uint8Array(await new Response(stream).arrayBuffer());
@@ -67,8 +67,8 @@ export async function encodeShareHash(source) {
 export async function decodeShareHash(hash) {
   if (!hasSharedSource(hash)) throw new ShareLinkError('not a share link');
   const payload = hash.slice(SHARE_PREFIX.length);
-  if (payload.length > MAX_PAYLOAD_CHARS)
-    throw new ShareLinkError(`the link's payload is over ${MAX_PAYLOAD_CHARS} characters`);
+  if (payload.length > MAX_SHARE_PAYLOAD_CHARS)
+    throw new ShareLinkError(`the link's payload is over ${MAX_SHARE_PAYLOAD_CHARS} characters`);
   if (!/^[A-Za-z0-9_-]*$/.test(payload)) throw new ShareLinkError('the link is not base64url text');
   let deflated;
   try {
@@ -76,7 +76,7 @@ export async function decodeShareHash(hash) {
   } catch {
     throw new ShareLinkError('the link is not base64url text');
   }
-  const bytes = await inflateCapped(deflated, MAX_SOURCE_BYTES);
+  const bytes = await inflateCapped(deflated, MAX_SHARE_SOURCE_BYTES);
   let source;
   try {
     source = new TextDecoder('utf-8', { fatal: true }).decode(bytes);

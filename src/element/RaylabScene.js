@@ -3,8 +3,7 @@ import { errorWithoutPlace, formatShaderError } from '../runtime/shaderErrors.js
 import { rebuildScene } from '../scene/quality.js';
 import { createStage, qualityState } from './sceneStage.js';
 import { sharedContext } from './SharedContext.js';
-import { defineSourceProperties, resolveScene } from './sceneSource.js';
-import { defineExportMethods } from './exportMethods.js';
+import { resolveScene } from './sceneSource.js';
 import { attachParts, showStatus } from './parts.js';
 import { CustomUniforms } from './customUniforms.js';
 import { adoptEarlyProperties, mirrorAttributes, parseCapture, parseDpr } from './attributes.js';
@@ -61,6 +60,31 @@ export class RaylabScene extends Base {
     this.childObserver = null;
   }
 
+  /** A Shadertoy program: its JSON export (an object or JSON text), or the `shadertoy` attribute's URL. */
+  get shadertoy() {
+    return this.shadertoyExport ?? this.getAttribute('shadertoy');
+  }
+
+  set shadertoy(value) {
+    if (typeof value === 'string' && !value.trimStart().startsWith('{')) {
+      this.shadertoyExport = null; // the URL replaces an export given before
+      this.setAttribute('shadertoy', value);
+    } else {
+      this.shadertoyExport = value ?? null;
+      if (this.connected) this.load();
+    }
+  }
+
+  /** The media a Shadertoy program's inputs are read from, by path (docs/shadertoy.md). */
+  get media() {
+    return this.mediaEntries ?? {};
+  }
+
+  set media(value) {
+    this.mediaEntries = value && typeof value === 'object' ? value : {};
+    if (this.connected && this.scene?.program) this.load(); // a Shadertoy program, in any of its forms
+  }
+
   get dpr() {
     return this.stage?.maxPixelRatio ?? parseDpr(this.getAttribute('dpr'));
   }
@@ -88,6 +112,23 @@ export class RaylabScene extends Base {
   /** Frames drawn, frame time, size: as window.raylab.stats() on a demo page. */
   stats() {
     return this.stage ? this.stage.stats() : null;
+  }
+
+  /** A PNG of the scene at any size (in tiles past the device's limits), `spp` samples a pixel (docs/export.md). @returns {Promise<Blob>} */
+  async snapshot(options = {}) {
+    return (await this.exporter()).snapshot(this.stage, options);
+  }
+
+  /** A video (WebM, MP4) or GIF of exact frames: the clock steps 1/fps a frame (docs/export.md). @returns {Promise<Blob>} */
+  async record(options = {}) {
+    return (await this.exporter()).record(this.stage, options);
+  }
+
+  /** src/export/, loaded on the first export. */
+  async exporter() {
+    const module = await import('../export/index.js');
+    if (!this.stage) throw new Error('raylab-scene: no scene to export yet (await el.ready)');
+    return module;
   }
 
   connectedCallback() {
@@ -183,7 +224,7 @@ export class RaylabScene extends Base {
     this.drawFailures = 0;
     this.motionQuery = globalThis.matchMedia?.('(prefers-reduced-motion: reduce)') ?? null;
     this.motionQuery?.addEventListener('change', this.onMotionChange);
-    this.stage.drawListeners.add((info) => {
+    this.stage.onDraw((info) => {
       // spp="N": an accumulating scene is ready once N samples per pixel are in.
       const waiting = this.awaitSamples !== null && this.stage.converging && info.samples < this.awaitSamples;
       if (!this.readySettled && !waiting) this.settle(info, this.errors);
@@ -211,8 +252,7 @@ export class RaylabScene extends Base {
       this.stage.invalidate();
     }
     const spp = parseCapture('spp', this.getAttribute('spp'));
-    if (this.stage.accumulator) this.stage.accumulator.target = spp;
-    if (this.stage.refiner) this.stage.refiner.target = spp;
+    this.stage.setTargetSamples(spp);
     this.awaitSamples = spp;
     this.updatePlaying();
   }
@@ -296,5 +336,3 @@ mirrorAttributes(RaylabScene.prototype, {
   text: ['demo', 'src', 'mode', 'quality', 'mouse', 'refine'],
   numbers: ['time', 'frame', 'spp', 'dpr'],
 });
-defineSourceProperties(RaylabScene.prototype);
-defineExportMethods(RaylabScene.prototype);

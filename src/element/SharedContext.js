@@ -1,4 +1,5 @@
 import { createRenderer } from '../runtime/renderer.js';
+import { FRAME_BUDGET_MS } from '../runtime/limits.js';
 
 /**
  * The one WebGL context every <raylab-scene> on a page draws with. Chrome keeps 16 live
@@ -21,7 +22,7 @@ export class SharedContext {
   constructor() {
     this.views = new Set();
     /** Milliseconds of drawing per animation frame, shared by all elements. */
-    this.budgetMs = 12;
+    this.budgetMs = FRAME_BUDGET_MS;
     this.lost = false;
     this.error = null;
     this.renderer = null;

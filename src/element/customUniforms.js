@@ -1,14 +1,9 @@
-import { BUILTIN_UNIFORMS } from '../runtime/builtins.js';
+import { Builtins } from '../runtime/builtins.js';
 import { describeValue, toUniformValue } from '../runtime/uniformShapes.js';
-import { SHADERTOY_ALIASES, SHADERTOY_ANIMATED } from './shadertoy.js';
+import { shadertoyBuiltins } from './shadertoy.js';
 
-// Uniforms the runtime sets every frame (Shadertoy's too): a value from the page would be overwritten.
-const RUNTIME_UNIFORMS = new Set([
-  ...BUILTIN_UNIFORMS,
-  'iResolution',
-  ...Object.keys(SHADERTOY_ALIASES),
-  ...SHADERTOY_ANIMATED,
-]);
+// Uniforms the runtime sets every frame (Shadertoy's too, in either mode): a value from the page would be overwritten.
+const RUNTIME_UNIFORMS = new Set(new Builtins(shadertoyBuiltins()).names);
 
 /**
  * `el.uniforms.name = value`: values by name (own keys only: `uniforms.__proto__ = …` is a

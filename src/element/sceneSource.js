@@ -4,10 +4,10 @@
  * apart as a Shadertoy or a raylab shader (`mode`, else from the source).
  */
 import { GLSL3 } from 'three';
-import { MAX_SCENE_SOURCE_CHARS } from '../runtime/limits.js';
+import { MAX_SCENE_SOURCE_CHARS, MAX_SHADERTOY_JSON_CHARS } from '../runtime/limits.js';
 import { loadDemo } from './demoLoader.js';
 import { looksLikeShadertoy, wrapSource } from './shadertoy.js';
-import { MAX_JSON_CHARS, markupPasses, parseShadertoyJson } from './shadertoyPasses.js';
+import { markupPasses, parseShadertoyJson } from './shadertoyPasses.js';
 import { imageSource } from './shadertoyProgram.js';
 import { loadInputs } from './shadertoyMedia.js';
 import { parseMode } from './attributes.js';
@@ -68,7 +68,7 @@ async function shadertoyProgram(element) {
     const name = element.getAttribute('shadertoy');
     const response = await fetch(new URL(name, document.baseURI));
     if (!response.ok) throw new Error(`could not load ${name}: HTTP ${response.status}`);
-    return parseShadertoyJson(await readCapped(response, name, MAX_JSON_CHARS));
+    return parseShadertoyJson(await readCapped(response, name, MAX_SHADERTOY_JSON_CHARS));
   }
   const scripts = [...element.querySelectorAll('script[type="x-shader/x-fragment"][data-pass]')];
   if (scripts.length === 0 || element.hasAttribute('demo') || element.hasAttribute('src')) return null;
@@ -111,37 +111,4 @@ async function readCapped(response, name, cap = MAX_SCENE_SOURCE_CHARS) {
       throw new Error(overCap(name, `over ${cap} characters`, cap));
     }
   }
-}
-
-/**
- * The element's source properties beside its attributes: `el.shadertoy = object` (or JSON
- * text; a string URL is the `shadertoy` attribute) and `el.media`, images for a Shadertoy
- * program's channels by path (`{ '/media/a/….png': url | image | canvas }`).
- */
-export function defineSourceProperties(proto) {
-  Object.defineProperty(proto, 'shadertoy', {
-    configurable: true,
-    get() {
-      return this.shadertoyExport ?? this.getAttribute('shadertoy');
-    },
-    set(value) {
-      if (typeof value === 'string' && !value.trimStart().startsWith('{')) {
-        this.shadertoyExport = null; // the URL replaces an export given before
-        this.setAttribute('shadertoy', value);
-      } else {
-        this.shadertoyExport = value ?? null;
-        if (this.connected) this.load();
-      }
-    },
-  });
-  Object.defineProperty(proto, 'media', {
-    configurable: true,
-    get() {
-      return this.mediaEntries ?? {};
-    },
-    set(value) {
-      this.mediaEntries = value && typeof value === 'object' ? value : {};
-      if (this.connected && this.scene?.program) this.load(); // a Shadertoy program, in any of its forms
-    },
-  });
 }

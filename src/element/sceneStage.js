@@ -1,14 +1,14 @@
 import { Stage } from '../runtime/Stage.js';
 import { SharedOutput } from '../runtime/outputs.js';
 import { applyStageKnobs, sceneInputs } from '../scene/quality.js';
-import { raymarchQuality } from '../../demos/raymarchQuality.js';
+import { raymarchQuality } from '../../shaders/raymarch/quality.js';
 import { parseDpr, parseQuality } from './attributes.js';
 import { shadertoyInputs } from './shadertoy.js';
 import { attachBuffers } from './shadertoyProgram.js';
 
 /**
  * The knob table the `quality` attribute picks from: the demo's, else (for a `src` or inline
- * scene given a `quality`) the raymarch chunks' presets (demos/raymarchQuality.js).
+ * scene given a `quality`) the raymarch chunks' presets (shaders/raymarch/quality.js).
  */
 export function qualityState(element, scene) {
   const table = scene.quality ?? (element.hasAttribute('quality') ? raymarchQuality : null);
@@ -40,19 +40,17 @@ export function createStage(element, scene, renderer) {
   return stage;
 }
 
-/** A Shadertoy program's buffers drawn before the Image pass, its keyboard on the element. */
+/** A Shadertoy program's buffers drawn before the Image pass (a part of the stage), its keyboard on the element. */
 function attachProgram(element, stage, { program, inputs }) {
-  const { prepasses, errors } = attachBuffers(stage, program, inputs);
-  const dispose = prepasses.dispose;
-  prepasses.dispose = () => {
-    dispose();
-    inputs.keyboard.detach(element);
-    inputs.dispose();
-  };
-  stage.prepasses = prepasses;
+  const { part, errors } = attachBuffers(stage, program, inputs);
   inputs.keyboard.attach(element);
   inputs.keyboard.onChange = () => stage.scheduler.request('input');
   inputs.videos.onSeeked = () => stage.scheduler.request('input'); // a frozen clock's video frame is in
-  stage.drawListeners.add(() => inputs.keyboard.frameDone());
+  const off = stage.onDraw(() => inputs.keyboard.frameDone());
+  part.onDispose = () => {
+    off();
+    inputs.keyboard.detach(element);
+  };
+  stage.addPart(part);
   if (errors.length) stage.refuse([...stage.errors, ...errors]);
 }

@@ -1,4 +1,5 @@
 import { DataTexture, Vector3 } from 'three';
+import { samplerType } from './channels/index.js';
 
 /**
  * Shadertoy mode: a shader written for shadertoy.com (`void mainImage(out vec4 fragColor,
@@ -11,12 +12,12 @@ import { DataTexture, Vector3 } from 'three';
  */
 export const SHADERTOY_ALIASES = { iTime: 'time', iMouse: 'mouse', iFrame: 'frame' };
 export const SHADERTOY_ANIMATED = ['iTimeDelta', 'iFrameRate', 'iDate'];
-
-const SAMPLERS = { cubemap: 'samplerCube', volume: 'sampler3D' };
+/** Shadertoy's uniforms that its beforeDraw hook sets every frame (Builtins' perFrame). */
+export const SHADERTOY_PER_FRAME = ['iResolution', ...SHADERTOY_ANIMATED];
 
 /** The uniforms Shadertoy declares, with each channel's sampler type from its input's kind. */
 function header(kinds = []) {
-  const channels = [0, 1, 2, 3].map((i) => `uniform ${SAMPLERS[kinds[i]] ?? 'sampler2D'} iChannel${i};`);
+  const channels = [0, 1, 2, 3].map((i) => `uniform ${samplerType(kinds[i])} iChannel${i};`);
   return [
     '#define HW_PERFORMANCE 1', // desktop Shadertoy's value
     'uniform vec3 iResolution;',
@@ -147,5 +148,13 @@ export function shadertoyInputs() {
       ];
     }
   };
-  return { uniforms, builtins: { aliases: SHADERTOY_ALIASES, animated: SHADERTOY_ANIMATED, beforeDraw } };
+  return { uniforms, builtins: shadertoyBuiltins(beforeDraw) };
 }
+
+/** Shadertoy mode's Builtins options, around its per-frame hook (none: the names alone). */
+export const shadertoyBuiltins = (beforeDraw = null) => ({
+  aliases: SHADERTOY_ALIASES,
+  perFrame: SHADERTOY_PER_FRAME,
+  animated: SHADERTOY_ANIMATED,
+  beforeDraw,
+});

@@ -1,7 +1,8 @@
 import { Vector3 } from 'three';
 import { BufferChain } from '../runtime/BufferChain.js';
 import { MAX_SIMULATED_FRAMES } from '../runtime/limits.js';
-import { wrapPass } from './shadertoy.js';
+import { StagePart } from '../runtime/StagePart.js';
+import { SHADERTOY_ALIASES, SHADERTOY_PER_FRAME, wrapPass } from './shadertoy.js';
 
 const kinds = (pass) => pass.channels.map((c) => c?.kind ?? null);
 
@@ -31,7 +32,7 @@ function readerSampler(program, letter) {
 
 /** A buffer pass's uniforms: the Stage's built-in ones (the same objects), its own channels. */
 function passUniforms(stage) {
-  const shared = ['iResolution', 'iTime', 'iTimeDelta', 'iFrameRate', 'iFrame', 'iMouse', 'iDate'];
+  const shared = [...Object.keys(SHADERTOY_ALIASES), ...SHADERTOY_PER_FRAME];
   const own = {
     iChannelResolution: { value: [0, 1, 2, 3].map(() => new Vector3(1, 1, 1)) },
     iChannelTime: { value: [0, 0, 0, 0] },
@@ -62,10 +63,60 @@ function bindInputs(pass, uniforms, inputs) {
 }
 
 /**
- * Buffers A–D of a Shadertoy program as the Stage's prepasses: compiled, their channels and
- * the Image pass's bound. Under a frozen clock each frame is simulated from frame 0 (cleared
- * buffers, frames 0..N at 1/60 s steps ending at the frozen time), so a capture is the same
- * every run. @returns {{ prepasses: object, errors: object[] }}
+ * Buffers A–D (and Cube A) of a Shadertoy program, a part of the Stage drawn before the
+ * Image pass: each frame its videos are synced, its buffers drawn in order and the Image
+ * pass's channels bound to their newest frames. Under a frozen clock each frame is simulated
+ * from frame 0 (cleared buffers, frames 0..N at 1/60 s steps ending at the frozen time), so
+ * a capture is the same every run.
+ */
+export class ShadertoyBuffers extends StagePart {
+  constructor(stage, { chain, clocks, imageReads, inputs, animates }) {
+    super();
+    Object.assign(this, { stage, chain, clocks, imageReads, inputs, moving: animates });
+    this.onDispose = null; // what the owner attached beside it (the element's keyboard) goes with it
+  }
+
+  get prepass() {
+    return true;
+  }
+
+  get animates() {
+    return this.moving;
+  }
+
+  get bytesPerPixel() {
+    return this.chain.bytesPerPixel;
+  }
+
+  get fixedBytes() {
+    return this.chain.fixedBytes;
+  }
+
+  draw({ width, height, frozen }) {
+    const { chain, stage } = this;
+    this.inputs.videos.sync(frozen, stage.uniforms.iTime.value);
+    for (const clock of this.clocks) clock();
+    chain.resize(width, height);
+    if (frozen) simulate(chain, stage.uniforms);
+    else chain.draw();
+    chain.bind(stage.uniforms, this.imageReads);
+    return false;
+  }
+
+  restore() {
+    this.chain.restore();
+  }
+
+  dispose() {
+    this.chain.dispose();
+    this.onDispose?.();
+    this.inputs.dispose();
+  }
+}
+
+/**
+ * A Shadertoy program's buffers, compiled, with their channels and the Image pass's bound.
+ * @returns {{ part: ShadertoyBuffers, errors: object[] }}
  */
 export function attachBuffers(stage, program, inputs) {
   const image = program.passes.find((p) => p.type === 'image');
@@ -91,23 +142,9 @@ export function attachBuffers(stage, program, inputs) {
   clocks.push(...bindInputs(image, stage.uniforms, inputs));
   const chain = new BufferChain(stage.renderer, { quad: stage.quad, buffers: specs });
   const imageReads = bufferReads(image, order, stage.uniforms);
-  const prepasses = {
-    chain, // for profile.timeChain
-    animates: buffers.length > 0 || inputs.videos.animates,
-    bytesPerPixel: chain.bytesPerPixel,
-    fixedBytes: chain.fixedBytes,
-    draw: (renderer, frame) => {
-      inputs.videos.sync(frame.frozen, stage.uniforms.iTime.value);
-      for (const clock of clocks) clock();
-      chain.resize(frame.width, frame.height);
-      if (frame.frozen) simulate(chain, stage.uniforms);
-      else chain.draw();
-      chain.bind(stage.uniforms, imageReads);
-    },
-    restore: () => chain.restore(),
-    dispose: () => chain.dispose(),
-  };
-  return { prepasses, errors: chain.compile() };
+  const animates = buffers.length > 0 || inputs.videos.animates;
+  const part = new ShadertoyBuffers(stage, { chain, clocks, imageReads, inputs, animates });
+  return { part, errors: chain.compile() };
 }
 
 let warned = null;

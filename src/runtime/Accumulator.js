@@ -1,9 +1,6 @@
 import { FloatType, HalfFloatType, NearestFilter, RGBAFormat, UnsignedByteType, WebGLRenderTarget } from 'three';
 import { CAMERA, quadMaterial, quadScene } from './quad.js';
 
-/** Samples per pixel an accumulating scene gathers when nothing asks for another count. */
-export const DEFAULT_TARGET_SAMPLES = 4096;
-
 // Adds this frame's samples (rgb: summed radiance, a: how many) to the running sum.
 const ACCUMULATE_SHADER = `
 uniform sampler2D previous;
@@ -57,17 +54,23 @@ export class Accumulator {
     Object.assign(this, quadScene(quad, this.accumulateMaterial));
     this.samples = 0;
     this.samplesPerFrame = Math.max(1, Math.round(samplesPerFrame));
-    this.target = null; // samples to gather, when given (?spp, the spp attribute)
     this.needsClear = true;
   }
 
-  /**
-   * Samples to gather, then rest: `target` if given; under a frozen clock (the capture
-   * contract) one frame's, so that the canvas stays as `ready` described it; else
-   * DEFAULT_TARGET_SAMPLES.
-   */
-  goal(frozen) {
-    return this.target ?? (frozen ? this.samplesPerFrame : DEFAULT_TARGET_SAMPLES);
+  /** A new accumulator that shows its sums as this one does (the same display shader and its uniforms). */
+  twin() {
+    const twin = new Accumulator(this.renderer, this.mesh.geometry, {
+      displayShader: this.displayMaterial.fragmentShader,
+      exposure: this.displayMaterial.uniforms.exposure.value,
+      samplesPerFrame: this.samplesPerFrame,
+    });
+    twin.displayMaterial.uniforms = { ...this.displayMaterial.uniforms, accumulation: { value: null } };
+    return twin;
+  }
+
+  /** The newest sums (rgb: summed radiance, a: samples), the target shown. */
+  get sums() {
+    return this.targets[1];
   }
 
   makeTarget(width, height) {
@@ -129,7 +132,7 @@ export class Accumulator {
   /** Shows the sum again (a frame asked for with nothing new to add). */
   show(output = null) {
     this.mesh.material = this.displayMaterial;
-    this.displayMaterial.uniforms.accumulation.value = this.targets[1].texture;
+    this.displayMaterial.uniforms.accumulation.value = this.sums.texture;
     this.renderer.setRenderTarget(output);
     this.renderer.render(this.scene, CAMERA);
   }

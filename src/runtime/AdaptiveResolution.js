@@ -1,3 +1,5 @@
+import { StagePart } from './StagePart.js';
+
 /**
  * The render scale (0.1..1 of the canvas's pixels; the browser upscales the canvas, and
  * scenes see the smaller `resolution`) and adaptive resolution: after each timed frame the
@@ -5,8 +7,8 @@
  * so time, goes with scale²), never below `floor`; `pinned` says it sits at the floor and
  * is still too slow.
  */
-export class AdaptiveResolution {
-  scale = 1;
+export class AdaptiveResolution extends StagePart {
+  scale = 1; // the part's scale (StagePart), as a field
   enabled = false;
   targetMs = 1000 / 60;
   floor = 0.25;
@@ -41,6 +43,11 @@ export class AdaptiveResolution {
     if (Math.abs(next - this.scale) <= 0.005) return false;
     this.scale = next;
     return true;
+  }
+
+  /** The part's hook: a median frame time moves the scale. */
+  timed(ms) {
+    return this.adapt(ms);
   }
 
   toJSON() {

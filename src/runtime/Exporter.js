@@ -1,69 +1,8 @@
 import { FloatType, NearestFilter, RGBAFormat, UnsignedByteType, WebGLRenderTarget } from 'three';
-import { Accumulator } from './Accumulator.js';
+import { Accumulation } from './Accumulation.js';
 import { shaderTime } from './Clock.js';
-import { maxSide } from './limits.js';
-import { Pass } from './Pass.js';
-
-/** The largest export: 8192² pixels (256 MiB of RGBA), sides up to 16384. */
-export const MAX_EXPORT_PIXELS = 8192 * 8192;
-export const MAX_EXPORT_SIDE = 16384;
-/** Tiles are this size at most, so that no single draw runs long enough to lose the context. */
-export const EXPORT_TILE = 256;
-
-const OFFSET = 'raylabTileOffset';
-
-/**
- * The scene's shader with gl_FragCoord moved by a uniform offset: a tile, or a jittered
- * sample, sees the pixel coordinates it has in the whole image. The uniform goes after any
- * #extension line (which must precede declarations).
- */
-export function offsetSource(source) {
-  const body = source.replace(/\bgl_FragCoord\b/g, 'raylabFragCoord');
-  const lines = body.split('\n');
-  let at = 0;
-  for (let i = 0; i < lines.length; i++) if (/^\s*#\s*extension\b/.test(lines[i])) at = i + 1;
-  const head = [`uniform vec2 ${OFFSET};`, `#define raylabFragCoord (gl_FragCoord + vec4(${OFFSET}, 0.0, 0.0))`];
-  lines.splice(at, 0, ...head, `#line ${at + 1}`);
-  return lines.join('\n');
-}
-
-/**
- * The stage's shader with gl_FragCoord offset, sharing the stage's uniform objects, compiled
- * with the first of `defineSets` that links. @returns {{ pass: Pass|null, defines: object|null,
- * errors: object[]|null }} errors null: the context is lost
- */
-export function offsetPass(stage, defineSets) {
-  let errors = [];
-  for (const defines of defineSets) {
-    const uniforms = Object.assign(Object.create(null), stage.uniforms, { [OFFSET]: { value: [0, 0] } });
-    const pass = new Pass({ quad: stage.quad, uniforms, glslVersion: stage.pass.glslVersion });
-    errors = pass.compile(stage.renderer, offsetSource(stage.pass.source), defines);
-    if (errors?.length === 0) return { pass, defines, errors };
-    pass.dispose();
-    if (errors === null) break;
-  }
-  return { pass: null, defines: null, errors };
-}
-
-/**
- * The define sets a still scene's jittered samples try, in order: one preset up
- * (Stage.refinedDefines) where the scene refines and has them, then those it is drawn with.
- */
-export function refinedSets(stage) {
-  const up = stage.refiner?.active ? stage.refinedDefines : null;
-  return up ? [up, stage.pass.defines] : [stage.pass.defines];
-}
-
-/**
- * Sample k's offset in the pixel: the centre first, then the R2 sequence, so n samples are the
- * same wherever n is taken (an export of n samples, a refined canvas after n).
- */
-export function jitter(k) {
-  if (k === 0) return [0, 0];
-  const g = 1.324717957244746; // the plastic number: R2's generator
-  const fract = (x) => x - Math.floor(x);
-  return [fract(0.5 + k / g) - 0.5, fract(0.5 + k / (g * g)) - 0.5];
-}
+import { jitter, offsetPass, OFFSET_UNIFORM } from './jitter.js';
+import { EXPORT_TILE, MAX_EXPORT_PIXELS, MAX_EXPORT_SAMPLES, MAX_EXPORT_SIDE, maxSide } from './limits.js';
 
 /** Why a size cannot be exported, or null. */
 export function exportSizeProblem(width, height) {
@@ -98,17 +37,23 @@ export class Exporter {
     this.linkedRefined = null;
   }
 
+  /** The stage's Monte Carlo part, when it has one. */
+  get accumulation() {
+    return this.stage.parts.find((p) => p instanceof Accumulation) ?? null;
+  }
+
   /**
    * The export pass (offsetPass), made once per export: more than one sample of a still scene
-   * is drawn as its refinement draws them (refinedSets), so an export of N is the canvas after N.
+   * is drawn as its refinement draws them (Stage.sampleDefineSets), so an export of N is the
+   * canvas after N.
    */
   link(samples) {
     const { stage } = this;
     if (!stage.pass.source) throw new Error('the scene has no shader that compiled');
-    const refined = samples > 1 && !stage.accumulator;
+    const refined = samples > 1 && !this.accumulation;
     if (this.pass && this.linkedRefined === refined) return;
     this.pass?.dispose();
-    const { pass, errors } = offsetPass(stage, refined ? refinedSets(stage) : [stage.pass.defines]);
+    const { pass, errors } = offsetPass(stage, refined ? stage.sampleDefineSets() : [stage.pass.defines]);
     this.pass = pass;
     this.linkedRefined = pass ? refined : null;
     if (errors === null) throw new Error('the WebGL context is lost');
@@ -126,7 +71,7 @@ export class Exporter {
     const gl = this.renderer.getContext();
     if (gl.isContextLost()) throw new Error('the WebGL context is lost');
     const side = Math.max(16, Math.min(Number.isFinite(tile) ? Math.round(tile) : EXPORT_TILE, maxSide(gl)));
-    const samples = Number.isFinite(spp) ? Math.max(1, Math.min(4096, Math.round(spp))) : 1;
+    const samples = Number.isFinite(spp) ? Math.max(1, Math.min(MAX_EXPORT_SAMPLES, Math.round(spp))) : 1;
     this.link(samples);
     const image = new ImageData(width, height);
     const tiles = [];
@@ -156,7 +101,7 @@ export class Exporter {
     const floats = this.renderer.extensions.has('EXT_color_buffer_float')
       ? new WebGLRenderTarget(side, side, { ...options, type: FloatType })
       : null;
-    const accumulator = this.stage.accumulator ? this.tileAccumulator() : null;
+    const accumulator = this.accumulation?.accumulator.twin() ?? null;
     return {
       bytes,
       floats,
@@ -169,32 +114,20 @@ export class Exporter {
     };
   }
 
-  tileAccumulator() {
-    const source = this.stage.accumulator;
-    const accumulator = new Accumulator(this.renderer, this.stage.quad, {
-      displayShader: source.displayMaterial.fragmentShader,
-      exposure: source.displayMaterial.uniforms.exposure.value,
-      samplesPerFrame: source.samplesPerFrame,
-    });
-    accumulator.displayMaterial.uniforms = { ...source.displayMaterial.uniforms, accumulation: { value: null } };
-    return accumulator;
-  }
-
-  /** A Shadertoy program's buffers, run once at the export's size (frames 0..N under its frozen clock). */
+  /** The parts drawn before the scene's pass (a Shadertoy program's buffers), run once at the export's size, under a frozen clock. */
   preparePrepasses(width, height, time, frame) {
-    const prepasses = this.stage.prepasses;
-    if (!prepasses) return;
-    if (width > maxSide(this.renderer.getContext()) || height > maxSide(this.renderer.getContext()))
-      throw new RangeError(`a program with buffers exports at most ${maxSide(this.renderer.getContext())} a side`);
-    this.withUniforms({ width, height, time, frame }, () =>
-      prepasses.draw(this.renderer, { width, height, frozen: true, changed: true }),
-    );
+    const prepasses = this.stage.parts.filter((p) => p.prepass);
+    if (!prepasses.length) return;
+    const side = maxSide(this.renderer.getContext());
+    if (width > side || height > side) throw new RangeError(`a program with buffers exports at most ${side} a side`);
+    const drawn = { renderer: this.renderer, width, height, frozen: true, changed: true };
+    this.withUniforms({ width, height, time, frame }, () => prepasses.forEach((p) => p.draw(drawn)));
   }
 
   /** One tile's pixels (rows from the bottom, RGBA bytes). */
   tile(targets, x, y, w, h, samples) {
     const { renderer } = this;
-    const offset = this.pass.uniforms[OFFSET];
+    const offset = this.pass.uniforms[OFFSET_UNIFORM];
     if (targets.accumulator) return this.accumulatedTile(targets, x, y, w, h, samples);
     const out = new Uint8Array(w * h * 4);
     if (samples === 1 || !targets.floats) {
@@ -221,7 +154,7 @@ export class Exporter {
   /** A Monte Carlo tile: `samples` accumulated from the first (the scene's seeds follow `samples`), then displayed. */
   accumulatedTile({ accumulator, bytes }, x, y, w, h, samples) {
     const { renderer, pass } = this;
-    pass.uniforms[OFFSET].value = [x, y];
+    pass.uniforms[OFFSET_UNIFORM].value = [x, y];
     accumulator.reset();
     bytes.setSize(w, h);
     while (accumulator.samples < samples) {
@@ -236,18 +169,7 @@ export class Exporter {
   /** Runs `body` with the export's resolution, time, frame and mouse set, then puts the stage's values back. */
   withUniforms({ width, height, time, frame }, body) {
     const { uniforms, builtins, mouse } = this.stage;
-    const names = [
-      'resolution',
-      'time',
-      'frame',
-      'mouse',
-      'samples',
-      'iResolution',
-      'iDate',
-      'iTimeDelta',
-      'iFrameRate',
-    ];
-    const saved = names.filter((n) => uniforms[n]).map((n) => [n, clone(uniforms[n].value)]);
+    const saved = builtins.names.filter((n) => uniforms[n]).map((n) => [n, clone(uniforms[n].value)]);
     try {
       uniforms.resolution.value.set(width, height);
       if (time !== undefined) uniforms.time.value = shaderTime(time);

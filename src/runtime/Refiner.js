@@ -1,14 +1,14 @@
 import { Accumulator } from './Accumulator.js';
-import { jitter, offsetPass, refinedSets } from './Exporter.js';
+import { jitter, offsetPass, OFFSET_UNIFORM } from './jitter.js';
+import {
+  DEFAULT_REFINE_SAMPLES,
+  DRAFT_SCALE,
+  FRAME_BUDGET_MS,
+  MAX_REFINE_SAMPLES,
+  MAX_SAMPLES_PER_FRAME,
+} from './limits.js';
+import { StagePart } from './StagePart.js';
 
-/** Samples a still scene gathers when idle and nothing asks for another count; the most it gathers. */
-export const DEFAULT_REFINE_SAMPLES = 16;
-export const MAX_REFINE_SAMPLES = 64;
-/** While the pointer drags a refined scene, it is drawn at this fraction of each side (12% of the pixels). */
-export const DRAFT_SCALE = 0.35; // a drag's frame at most a quarter of a still one's, with the pass's fixed costs
-/** An idle frame on a page's own canvas draws up to this many samples while they fit FRAME_BUDGET_MS. */
-export const MAX_SAMPLES_PER_FRAME = 8;
-const FRAME_BUDGET_MS = 10; // of a 60 Hz frame's 16.7, the rest left to the page and the compositor
 const SETTLE_FRAMES = 3; // frames at one count before its times are judged (timer queries answer late)
 
 // The mean of the samples, as the scene wrote them (display-referred: no tone curve).
@@ -24,20 +24,21 @@ void main() {
  * Progressive refinement of a still scene (one that reads no time, gathers no Monte Carlo
  * samples and runs no buffers): a frame drawn for a change or input is one sample at the
  * pixel centres, as ever; while nothing changes, each further frame adds a sample at the
- * next offset in the pixel (Exporter's jitter: the centre, then R2) into float targets and
+ * next offset in the pixel (jitter.js: the centre, then R2) into float targets and
  * shows their mean, until the goal, then rests. Any change or input starts over. The
  * jittered pass draws one preset up where the stage has refinedDefines, and once refining
  * draws the centres again, so every sample in the mean is drawn alike. The scene is assumed
  * to write alpha 1 (the mean divides by the summed alpha).
  */
-export class Refiner {
+export class Refiner extends StagePart {
   constructor(stage) {
+    super();
     this.stage = stage;
     this.accumulator = null;
     this.pass = null;
     this.linkedFrom = null;
     this.keyOf = null;
-    this.steppedUp = false; // the jittered pass draws one preset up (Stage.refinedDefines)
+    this.steppedUp = false; // the jittered pass draws one preset up (the stage's refinedDefines)
     this.samples = 0;
     this.target = null; // samples to gather, when given (?spp, the spp attribute)
     this.perFrame = 1;
@@ -45,10 +46,33 @@ export class Refiner {
     this.framesAtCount = 0;
   }
 
-  /** Whether the stage's scene is one to refine. */
+  /** Whether the stage's scene is one to refine: no other part gathers samples or draws first, and nothing animates. */
   get active() {
     const { stage } = this;
-    return !stage.accumulator && !stage.prepasses && stage.pass.source !== null && !stage.animated;
+    const alone = stage.parts.every((p) => p === this || (!p.prepass && p.sampling(false) === null));
+    return alone && stage.pass.source !== null && !stage.animated;
+  }
+
+  /** While the pointer drags a scene that reads it, a draft of DRAFT_SCALE a side. */
+  get scale() {
+    const { stage } = this;
+    return this.active && stage.mouse.dragging && stage.pass.reads(stage.builtins.mouseNames) ? DRAFT_SCALE : 1;
+  }
+
+  sampling(frozen) {
+    if (!this.active) return null;
+    return { kind: 'refinement', samples: this.samples, goal: this.goal(frozen), steppedUp: this.steppedUp };
+  }
+
+  setSampling({ target, maxPerFrame }) {
+    if (target !== undefined) this.target = target;
+    if (maxPerFrame !== undefined) this.maxPerFrame = Math.max(1, Math.round(maxPerFrame));
+  }
+
+  /** The define sets its jittered samples try, in order: one preset up (the stage's refinedDefines), then as drawn. */
+  defineSets() {
+    const { refinedDefines, pass } = this.stage;
+    return refinedDefines ? [refinedDefines, pass.defines] : [pass.defines];
   }
 
   /**
@@ -60,8 +84,9 @@ export class Refiner {
     return Math.min(this.target ?? (frozen ? 1 : DEFAULT_REFINE_SAMPLES), MAX_REFINE_SAMPLES);
   }
 
+  /** Its three float targets' bytes, at the precision the context gives (before they exist: float32's). */
   get bytesPerPixel() {
-    return this.active ? 48 : 0;
+    return this.active ? (this.accumulator?.bytesPerPixel ?? 48) : 0;
   }
 
   /** The frame just drawn at the pixel centres is sample 0. */
@@ -82,15 +107,15 @@ export class Refiner {
   }
 
   /**
-   * The jittered pass (Exporter's offsetPass), one preset up where that compiles, else as
-   * drawn (refinedSets); relinked when the shader or its defines change. Where neither
+   * The jittered pass (offsetPass), one preset up where that compiles, else as drawn
+   * (defineSets); relinked when the shader or its defines change. Where neither
    * compiles, the scene stays at one sample (goal), said once.
    */
   link() {
     const key = this.key();
     if (this.linkedFrom === key) return this.pass !== null;
     this.pass?.dispose();
-    const sets = refinedSets(this.stage);
+    const sets = this.defineSets();
     const { pass, defines, errors } = offsetPass(this.stage, sets);
     this.pass = pass;
     this.steppedUp = pass !== null && sets.length > 1 && defines === sets[0];
@@ -104,10 +129,10 @@ export class Refiner {
    * mean shown again; after a change or input, nothing (the caller draws the pass, sample 0).
    * @returns {boolean} whether it drew
    */
-  draw(changed, width, height) {
+  draw({ width, height, changed }) {
     if (!this.active) return false;
     if (!changed && this.samples >= 1) {
-      if (this.samples < this.stage.targetSamples) this.frame(width, height);
+      if (this.samples < this.goal(this.stage.clock.frozen)) this.frame(width, height);
       else if (this.accumulator?.samples > 0)
         this.accumulator.show(); // refined already
       else return false;
@@ -132,7 +157,7 @@ export class Refiner {
       const next = Math.min(this.maxPerFrame, Math.max(1, count));
       if (next !== this.perFrame) [this.perFrame, this.framesAtCount] = [next, 0];
     }
-    return Math.max(1, Math.min(this.perFrame, this.maxPerFrame, stage.targetSamples - this.samples));
+    return Math.max(1, Math.min(this.perFrame, this.maxPerFrame, this.goal(stage.clock.frozen) - this.samples));
   }
 
   /** More samples (samplesThisFrame), and the mean on the output. */
@@ -140,7 +165,7 @@ export class Refiner {
     const { stage } = this;
     if (!this.link()) return stage.pass.draw(stage.renderer, null);
     this.accumulator ??= new Accumulator(stage.renderer, stage.quad, { displayShader: MEAN_SHADER });
-    const offset = this.pass.uniforms.raylabTileOffset;
+    const offset = this.pass.uniforms[OFFSET_UNIFORM];
     const draw = (k) =>
       this.accumulator.frame(width, height, (target) => {
         offset.value = jitter(k);

@@ -1,22 +1,23 @@
 import { Mouse } from './Mouse.js';
-import { Accumulator } from './Accumulator.js';
+import { Accumulation } from './Accumulation.js';
 import { AdaptiveResolution } from './AdaptiveResolution.js';
 import { Builtins } from './builtins.js';
 import { FrameTimer } from './FrameTimer.js';
 import { bufferSizeFor, pixelBudget } from './limits.js';
 import { CanvasOutput } from './outputs.js';
 import { Pass } from './Pass.js';
-import { DRAFT_SCALE, Refiner } from './Refiner.js';
+import { Refiner } from './Refiner.js';
 import { quadGeometry } from './quad.js';
 import { Scheduler } from './Scheduler.js';
 import { errorWithoutPlace } from './shaderErrors.js';
-const floatBytesOf = (part) => part?.bytesPerPixel ?? 0; // float target bytes a pixel of a part that keeps them
 
 /**
  * The runtime: a Pass (the scene's fragment shader) drawn when its Scheduler says a frame is
- * due, onto an Output (the page's canvas, or a region of a shared context), through an
- * Accumulator for a progressive Monte Carlo scene. docs/runtime.md describes the options,
- * the uniforms it sets and when it redraws; docs/architecture.md the data flow.
+ * due, onto an Output (the page's canvas, or a region of a shared context), with a list of
+ * parts (StagePart: accumulation for a Monte Carlo scene, a still scene's refinement,
+ * adaptive resolution, a program's buffers) that each take their share of the frame.
+ * docs/runtime.md describes the options, the uniforms it sets and when it redraws;
+ * docs/architecture.md the data flow and the part contract.
  */
 export class Stage {
   /**
@@ -34,19 +35,18 @@ export class Stage {
     this.framesDrawn = 0;
     this.errors = [];
     this.halted = null; // the error of a draw that threw, until something changes
-    this.prepasses = null; // drawn first each frame, owned once set: { draw, animates, bytesPerPixel, fixedBytes, restore, dispose }
-    this.drawListeners = new Set();
-    this.adaptive = new AdaptiveResolution();
+    this.listeners = new Set(); // onDraw's
     this.builtins = new Builtins(options.builtins);
     this.quad = quadGeometry();
     this.renderer = this.output.renderer;
     this.pass = new Pass({ quad: this.quad, uniforms: this.builtins.uniforms(uniforms), defines, glslVersion });
+    this.uniforms = this.pass.uniforms;
     this.timer = this.makeTimer();
-    this.accumulator = accumulate ? new Accumulator(this.renderer, this.quad, accumulate) : null;
-    this.refiner = options.refine ? new Refiner(this) : null; // a still scene gathers jittered samples when idle
+    this.adaptive = new AdaptiveResolution(); // always there: setResolutionScale and setAdaptive speak to it
+    this.refines = Boolean(options.refine); // a still scene gathers jittered samples when idle
+    this.parts = this.ownParts(accumulate);
     const onFrame = this.output.drawnByOwner ? null : () => this.needsFrame() && this.draw();
     this.scheduler = new Scheduler(canvas, { visible: this.output.startsVisible, onFrame });
-    this.uniforms = this.pass.uniforms;
     this.clock = this.scheduler.clock;
     this.onContextRestored = () => this.restore();
     this.renderer.domElement.addEventListener('webglcontextrestored', this.onContextRestored);
@@ -54,11 +54,47 @@ export class Stage {
     this.watchInput();
   }
 
+  /** The parts the options ask for, in drawing order: the first to draw the output ends the frame. */
+  ownParts(accumulate) {
+    const parts = [];
+    if (accumulate) parts.push(new Accumulation(this, accumulate));
+    if (this.refines) parts.push(new Refiner(this));
+    parts.push(this.adaptive);
+    return parts;
+  }
+
+  /**
+   * Adds a part (see StagePart), owned from then on: drawn at `index` of the list, by default
+   * first, as a part that draws targets the scene's pass reads must be.
+   */
+  addPart(part, index = 0) {
+    this.parts.splice(index, 0, part);
+    this.invalidate();
+    return part;
+  }
+
+  /** Takes a part out of the list, handed back undisposed. @returns {boolean} whether it was there */
+  removePart(part) {
+    const at = this.parts.indexOf(part);
+    if (at < 0) return false;
+    this.parts.splice(at, 1);
+    this.invalidate();
+    return true;
+  }
+
+  /** Calls `listener(info)` after every frame drawn (info: frame, time, width, height, samples). @returns {() => void} off */
+  onDraw(listener) {
+    const own = (info) => listener(info); // the same function added twice is two listeners
+    this.listeners.add(own);
+    return () => this.listeners.delete(own);
+  }
+
   watchInput() {
     this.mouse.onChange = () => {
       if (!this.pass.reads(this.builtins.mouseNames)) return;
-      // A refined scene drafts at 0.35 of each side while dragged, and is drawn whole on release.
-      this.scheduler.request(this.refiner && !this.mouse.dragging && this.drafted ? 'changed' : 'input');
+      // A draft drawn while dragged (a part's scale) is drawn whole, as a change, on release.
+      const undrafted = !this.mouse.dragging && this.bufferSize()[0] !== this.canvas.width;
+      this.scheduler.request(undrafted ? 'changed' : 'input');
     };
     this.mouse.attach(this.canvas);
     this.resizeObserver = new ResizeObserver(() => {
@@ -71,9 +107,10 @@ export class Stage {
   get resolutionScale() {
     return this.adaptive.scale;
   }
-  /** Whether the program reads time (or another per-frame uniform), or feedback passes run first: it redraws while the clock runs. */
+
+  /** Whether the program reads time (or another per-frame uniform), or a part animates: it redraws while the clock runs. */
   get animated() {
-    return Boolean(this.prepasses?.animates) || this.pass.reads(this.builtins.timeNames);
+    return this.parts.some((p) => p.animates) || this.pass.reads(this.builtins.timeNames);
   }
 
   /**
@@ -105,12 +142,25 @@ export class Stage {
     return errors;
   }
 
+  /**
+   * The defines a still scene's refined samples are drawn with (one preset up), or null: as
+   * drawn. The shader is kept; the next frame starts the refinement over.
+   */
+  setRefinedDefines(defines) {
+    this.refinedDefines = defines;
+    this.invalidate();
+  }
+
+  /** The define sets that samples past a pixel's first try, in order: a refining scene's refinedDefines, then as drawn. */
+  sampleDefineSets() {
+    const up = this.sampling()?.kind === 'refinement' ? this.refinedDefines : null;
+    return up ? [up, this.pass.defines] : [this.pass.defines];
+  }
+
   /** A lost context loses programs, sums and timer queries: link again and start over. */
   restore() {
     this.timer = this.makeTimer();
-    this.accumulator?.reset();
-    this.refiner?.restore();
-    this.prepasses?.restore();
+    for (const part of this.parts) part.restore();
     this.linked(this.pass.relink(this.renderer));
     this.invalidate();
   }
@@ -134,20 +184,46 @@ export class Stage {
     this.scheduler.request('changed');
   }
 
-  /** Samples per pixel accumulated so far (0 without accumulation). */
+  /**
+   * What the part that gathers samples per pixel (accumulation, refinement) has, or null.
+   * @returns {{ kind: 'accumulation'|'refinement', samples: number, goal: number, precision?: string, steppedUp?: boolean }|null}
+   */
+  sampling() {
+    for (const part of this.parts) {
+      const info = part.sampling(this.clock.frozen);
+      if (info) return info;
+    }
+    return null;
+  }
+
+  /** Samples per pixel gathered so far (0 when no part gathers them). */
   get samples() {
-    return this.accumulator?.samples ?? (this.refiner?.active ? this.refiner.samples : 0);
+    return this.sampling()?.samples ?? 0;
   }
 
-  /** True while an accumulating scene has fewer samples than it aims for (Accumulator.goal). */
+  /** True while the scene has fewer samples than it aims for. */
   get converging() {
-    if (this.refiner?.active) return this.refiner.samples < this.targetSamples;
-    return this.accumulator !== null && this.pass.source !== null && this.accumulator.samples < this.targetSamples;
+    const info = this.sampling();
+    return info !== null && this.pass.source !== null && info.samples < info.goal;
   }
 
-  /** Samples an accumulating scene gathers (Accumulator.goal; its `target` sets them). */
+  /** Samples the scene gathers before it rests (0 when no part gathers them). */
   get targetSamples() {
-    return this.accumulator?.goal(this.clock.frozen) ?? this.refiner?.goal(this.clock.frozen) ?? 0;
+    return this.sampling()?.goal ?? 0;
+  }
+
+  /**
+   * Sampling settings, each part taking those that concern it: `target` (samples to gather,
+   * null: the default), `samplesPerFrame` (a Monte Carlo scene's samples a frame, as its shader
+   * draws them), `maxPerFrame` (a refining scene's most samples an idle frame).
+   */
+  setSampling(options) {
+    for (const part of this.parts) part.setSampling(options);
+  }
+
+  /** Samples to gather before resting (?spp, the spp attribute); null: the default. */
+  setTargetSamples(target) {
+    this.setSampling({ target });
   }
 
   /** Pins time and the frame number (0 unless given): the capture contract's ?t= and ?frame=. */
@@ -162,6 +238,7 @@ export class Stage {
   start() {
     this.scheduler.start();
   }
+
   stop() {
     this.scheduler.stop();
   }
@@ -181,7 +258,8 @@ export class Stage {
   }
 
   adapt(ms) {
-    if (!this.adaptive.adapt(this.timer.median(5) ?? ms)) return;
+    const median = this.timer.median(5) ?? ms;
+    if (!this.parts.map((p) => p.timed(median)).includes(true)) return;
     this.timer.times.length = 0; // times at the old scale say nothing about the new one
     this.scheduler.request('requested');
   }
@@ -202,14 +280,16 @@ export class Stage {
     };
   }
 
-  /** The frame's size in pixels: the canvas's CSS size at the capped pixel ratio and render scale, within the caps. */
+  /** The frame's size in pixels: the canvas's CSS size at the capped pixel ratio and the parts' scales, within the caps. */
   bufferSize() {
-    this.drafted = Boolean(this.refiner?.active && this.mouse.dragging && this.pass.reads(this.builtins.mouseNames));
-    const draft = this.drafted ? DRAFT_SCALE : 1;
-    const ratio = Math.min(window.devicePixelRatio || 1, this.maxPixelRatio) * this.resolutionScale * draft;
-    const floatBytes = floatBytesOf(this.accumulator) + floatBytesOf(this.prepasses) + floatBytesOf(this.refiner);
-    const fixed = this.prepasses?.fixedBytes ?? 0;
-    return bufferSizeFor(this.canvas, this.renderer.getContext(), ratio, pixelBudget(floatBytes, fixed));
+    const sum = (f) => this.parts.reduce((total, p) => total + f(p), 0);
+    const scale = this.parts.reduce((product, p) => product * p.scale, 1);
+    const ratio = Math.min(window.devicePixelRatio || 1, this.maxPixelRatio) * scale;
+    const budget = pixelBudget(
+      sum((p) => p.bytesPerPixel),
+      sum((p) => p.fixedBytes),
+    );
+    return bufferSizeFor(this.canvas, this.renderer.getContext(), ratio, budget);
   }
 
   /** Sizes the frame to the canvas's CSS size times the capped pixel ratio, as the output fits it. */
@@ -239,21 +319,20 @@ export class Stage {
     this.framesDrawn += 1;
     const { frame, time } = this.uniforms;
     const info = { frame: frame.value, time: time.value, width, height, samples: this.samples };
-    for (const listener of this.drawListeners) listener(info);
+    for (const listener of [...this.listeners]) listener(info);
   }
 
   /**
-   * The shader, through the accumulation or onto the output. With no shader that ever
-   * compiled there is nothing to draw; listeners still hear of the frame (so `ready` resolves).
+   * The parts in order, until one draws the output; else the shader onto the output. With no
+   * shader that ever compiled there is nothing to draw; listeners still hear of the frame
+   * (so `ready` resolves).
    */
   render(changed) {
     if (!this.pass.material) return;
     const { width, height } = this.canvas;
-    this.prepasses?.draw(this.renderer, { width, height, frozen: this.clock.frozen, changed });
-    if (!this.accumulator) return this.refiner?.draw(changed, width, height) || this.pass.draw(this.renderer, null);
-    if (changed || (this.animated && !this.clock.frozen)) this.accumulator.reset();
-    this.uniforms.samples.value = this.accumulator.samples;
-    this.accumulator.frame(width, height, (target) => this.pass.draw(this.renderer, target));
+    const frame = { renderer: this.renderer, width, height, frozen: this.clock.frozen, changed };
+    for (const part of this.parts) if (part.draw(frame)) return;
+    this.pass.draw(this.renderer, null);
   }
 
   /**
@@ -272,13 +351,12 @@ export class Stage {
   /** Resolves after the next frame is drawn (and finished: a 1-pixel read waits for the GPU). */
   nextFrame() {
     return new Promise((resolve) => {
-      const listener = (info) => {
-        this.drawListeners.delete(listener);
+      const off = this.onDraw((info) => {
+        off();
         const gl = this.renderer.getContext();
         gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, new Uint8Array(4));
         resolve(info);
-      };
-      this.drawListeners.add(listener);
+      });
       this.scheduler.request('requested'); // a frame, not a change: accumulation carries on
     });
   }
@@ -289,12 +367,10 @@ export class Stage {
     this.resizeObserver.disconnect();
     this.renderer.domElement.removeEventListener('webglcontextrestored', this.onContextRestored);
     this.timer.dispose();
-    this.accumulator?.dispose();
-    this.refiner?.dispose();
+    for (const part of this.parts) part.dispose();
     this.quad.dispose();
     this.pass.dispose();
-    this.prepasses?.dispose();
-    this.drawListeners.clear();
+    this.listeners.clear();
     this.output.dispose();
   }
 }

@@ -1,7 +1,7 @@
 import { Vector2, Vector4 } from 'three';
 import { shaderTime } from './Clock.js';
 
-/** Names of the uniforms the runtime sets every frame. */
+/** Names of the uniforms the runtime sets every frame, whatever the scene. */
 export const BUILTIN_UNIFORMS = ['resolution', 'time', 'mouse', 'frame', 'samples'];
 
 /**
@@ -9,13 +9,16 @@ export const BUILTIN_UNIFORMS = ['resolution', 'time', 'mouse', 'frame', 'sample
  * seconds), `mouse` (vec4, Shadertoy's iMouse layout, see Mouse.js), `frame` (int), and
  * `samples` (int, samples accumulated so far), plus any aliases (`{ iTime: 'time' }`: the
  * same value under both names, and reading either counts) and further per-frame uniforms
- * that a `beforeDraw` hook sets (Shadertoy mode).
+ * (`perFrame`) that a `beforeDraw` hook sets (Shadertoy mode); `animated` are those of them
+ * that change with time.
  */
 export class Builtins {
-  /** @param {{ aliases?: object, animated?: string[], beforeDraw?: Function|null }} options */
-  constructor({ aliases = {}, animated = [], beforeDraw = null } = {}) {
+  /** @param {{ aliases?: object, perFrame?: string[], animated?: string[], beforeDraw?: Function|null }} options */
+  constructor({ aliases = {}, perFrame = [], animated = [], beforeDraw = null } = {}) {
     this.aliases = aliases;
     this.beforeDraw = beforeDraw;
+    /** Every uniform the runtime sets each frame: a page's value would be overwritten, an export saves and restores them. */
+    this.names = [...new Set([...BUILTIN_UNIFORMS, ...Object.keys(aliases), ...perFrame, ...animated])];
     this.timeNames = ['time', 'frame', ...animated];
     this.mouseNames = ['mouse'];
     for (const [alias, name] of Object.entries(aliases)) {

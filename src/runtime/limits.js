@@ -1,11 +1,20 @@
 /**
- * Caps on untrusted input, in one place. A source, link, bundle or size past its cap is
- * refused (or, for sizes, clamped) with a message that names the cap; README, "Untrusted
- * input", lists them for users.
+ * Every cap and budget of raylab, in one place: caps on untrusted input (a source, link,
+ * bundle or size past its cap is refused, or for sizes clamped, with a message that names
+ * the cap; docs/untrusted-input.md lists them for users, and a unit test holds that page to
+ * this file), and the runtime's sampling goals and frame budgets.
  */
+
+// Untrusted input.
 
 /** A scene source an element reads (inline `<script>` or `src` file), in UTF-16 units. */
 export const MAX_SCENE_SOURCE_CHARS = 256 * 1024;
+
+/** A share link's source, in bytes of UTF-8 once expanded: 64 KiB. */
+export const MAX_SHARE_SOURCE_BYTES = 64 * 1024;
+
+/** A share link's payload read from the hash: base64 of MAX_SHARE_SOURCE_BYTES compressed, rounded up. */
+export const MAX_SHARE_PAYLOAD_CHARS = Math.ceil((MAX_SHARE_SOURCE_BYTES * 4) / 3) + 4;
 
 /** A fragment shader the runtime hands to three, bundled, with its `#line` directives. */
 export const MAX_SHADER_CHARS = 1024 * 1024;
@@ -14,19 +23,67 @@ export const MAX_SHADER_CHARS = 1024 * 1024;
 export const MAX_UNROLL_LOOPS = 64;
 export const MAX_UNROLLED_CHARS = 256 * 1024;
 
+/** Errors the shader guard reports for one shader before it stops looking. */
+export const MAX_GUARD_ERRORS = 20;
+
 /** The page's glslify bundle: the sum of the module texts glslify-bundle would be handed. */
 export const MAX_BUNDLE_CHARS = 512 * 1024;
 /** Modules (each require counts, as glslify-bundle gets them) in that bundle. */
 export const MAX_BUNDLE_MODULES = 512;
 
+/** A Shadertoy JSON export, in characters. */
+export const MAX_SHADERTOY_JSON_CHARS = 2_000_000;
+/** One Shadertoy pass's code, in characters. */
+export const MAX_SHADERTOY_CODE_CHARS = 256 * 1024;
+/** Buffer passes in one Shadertoy program (A–D). */
+export const MAX_SHADERTOY_BUFFERS = 4;
+/** A Shadertoy volume's texels, in bytes. */
+export const MAX_VOLUME_BYTES = 64 * 1024 * 1024;
+
 /** Frames of feedback buffers simulated for a frozen capture (`frame=N` runs 0..N). */
 export const MAX_SIMULATED_FRAMES = 10_000;
+
+/** The largest `frame` the query or an attribute may ask for (a GLSL int). */
+export const MAX_FRAME = 2 ** 31 - 1;
 
 /** Pixels of one drawing buffer or render target (4096², 64 MiB as RGBA8). */
 export const MAX_PIXELS = 4096 * 4096;
 
-/** Bytes of one stage's float accumulation targets together. */
+/** Bytes of one stage's float targets together (accumulation, refinement, buffers). */
 export const MAX_FLOAT_TARGET_BYTES = 256 * 1024 * 1024;
+
+/** The largest export: 8192² pixels (256 MiB of RGBA), sides up to 16384. */
+export const MAX_EXPORT_PIXELS = 8192 * 8192;
+export const MAX_EXPORT_SIDE = 16384;
+/** Samples a pixel an export may ask for. */
+export const MAX_EXPORT_SAMPLES = 4096;
+/** Frames a second a recording may ask for, and frames in one recording. */
+export const MAX_EXPORT_FPS = 240;
+export const MAX_EXPORT_FRAMES = 100_000;
+
+// Sampling goals.
+
+/** Samples per pixel an accumulating scene gathers when nothing asks for another count. */
+export const DEFAULT_TARGET_SAMPLES = 4096;
+/** Samples a still scene gathers when idle and nothing asks for another count; the most it gathers. */
+export const DEFAULT_REFINE_SAMPLES = 16;
+export const MAX_REFINE_SAMPLES = 64;
+/** An idle frame on a page's own canvas draws up to this many samples while they fit FRAME_BUDGET_MS. */
+export const MAX_SAMPLES_PER_FRAME = 8;
+/** While the pointer drags a refined scene, it is drawn at this fraction of each side (12% of the pixels). */
+export const DRAFT_SCALE = 0.35; // a drag's frame at most a quarter of a still one's, with the pass's fixed costs
+
+// Frame budgets.
+
+/**
+ * Milliseconds of a 60 Hz frame (16.7) that raylab's drawing may take, the rest left to the
+ * page and the compositor: a page's refinement fills it with samples, the shared context
+ * with its elements' frames.
+ */
+export const FRAME_BUDGET_MS = 12;
+
+/** An export's tiles are this size at most, so that no single draw runs long enough to lose the context. */
+export const EXPORT_TILE = 256;
 
 const deviceLimits = new WeakMap();
 

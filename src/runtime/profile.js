@@ -4,10 +4,14 @@
  * so the canvas, the accumulation and the uniforms are left as they were.
  */
 import { FloatType, WebGLRenderTarget } from 'three';
+import { Accumulation } from './Accumulation.js';
 import { median } from './stats.js';
 
+/** The stage's Monte Carlo sums (an Accumulator), or null. */
+const sumsOf = (stage) => stage.parts.find((p) => p instanceof Accumulation)?.accumulator ?? null;
+
 /** A target at the canvas's size, in the accumulation's type for an accumulating scene (it writes sums). */
-function offscreen(stage, type = stage.accumulator?.type) {
+function offscreen(stage, type = sumsOf(stage)?.type) {
   stage.resize();
   const { width, height } = stage.canvas;
   return new WebGLRenderTarget(width, height, { depthBuffer: false, ...(type === undefined ? {} : { type }) });
@@ -36,7 +40,7 @@ function withUniforms(stage, overrides, body) {
 export function timeFrames(stage, overrides = {}, frames = 5) {
   const target = offscreen(stage);
   const gl = stage.renderer.getContext();
-  const floats = stage.accumulator && stage.accumulator.precision !== 'uint8';
+  const floats = (sumsOf(stage)?.precision ?? 'uint8') !== 'uint8';
   const read = () =>
     gl.readPixels(
       0,
@@ -114,7 +118,19 @@ async function queryResults(gl, queries) {
 }
 
 /**
- * A multipass frame against its passes drawn one by one (stage.prepasses.chain: Shadertoy's
+ * A Monte Carlo scene's sums so far, read back. @returns {{ width: number, height: number,
+ *   sums: Float32Array }|null} RGBA a pixel, rows from the bottom: summed radiance, samples
+ */
+export function readSums(stage) {
+  const target = sumsOf(stage)?.sums;
+  if (!target) return null;
+  const sums = new Float32Array(target.width * target.height * 4);
+  stage.renderer.readRenderTargetPixels(target, 0, 0, target.width, target.height, sums);
+  return { width: target.width, height: target.height, sums };
+}
+
+/**
+ * A multipass frame against its passes drawn one by one (the chain of the part drawn first: Shadertoy's
  * buffers), interleaved for `rounds` rounds: each buffer alone, the output's pass alone,
  * then a whole frame, each draw followed by a 1-pixel read of what it drew. The overhead is
  * taken round by round (frame / sum of that round's passes), so drift cancels.
@@ -122,7 +138,8 @@ async function queryResults(gl, queries) {
  *   medians in ms; overhead the median ratio minus 1; null when the stage has no chain
  */
 export function timeChain(stage, rounds = 9) {
-  const chain = stage.prepasses?.chain;
+  const buffers = stage.parts.find((p) => p.prepass && p.chain);
+  const chain = buffers?.chain;
   if (!chain) return null;
   const { renderer } = stage;
   const gl = renderer.getContext();
@@ -149,7 +166,7 @@ export function timeChain(stage, rounds = 9) {
     renderer.setRenderTarget(null);
     round.push(timed(drawImage));
     const frame = timed(() => {
-      stage.prepasses.draw(renderer, { width, height, frozen: false, changed: false });
+      buffers.draw({ renderer, width, height, frozen: false, changed: false });
       drawImage();
     });
     if (r === 0) continue; // the first round links and warms every program

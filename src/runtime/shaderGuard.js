@@ -1,6 +1,6 @@
 import { ShaderChunk } from 'three';
 import { errorLocator, errorWithoutPlace } from './shaderErrors.js';
-import { MAX_SHADER_CHARS, MAX_UNROLL_LOOPS, MAX_UNROLLED_CHARS } from './limits.js';
+import { MAX_GUARD_ERRORS, MAX_SHADER_CHARS, MAX_UNROLL_LOOPS, MAX_UNROLLED_CHARS } from './limits.js';
 
 /**
  * What three does to a fragment shader in JavaScript before the driver sees it, checked
@@ -15,7 +15,6 @@ const UNROLL_START = '#pragma unroll_loop_start';
 const UNROLL_END = '#pragma unroll_loop_end';
 const LOOP_HEAD = /\s+for\s*\(\s*int\s+i\s*=\s*(\d+)\s*;\s*i\s*<\s*(\d+)\s*;\s*i\s*\+\+\s*\)\s*{/y;
 /** Errors listed for one shader at most: the rest add nothing but time. */
-const MAX_ERRORS = 20;
 
 const isChunk = (name) => Object.hasOwn(ShaderChunk, name) && typeof ShaderChunk[name] === 'string';
 const resolveIncludes = (text) => text.replace(INCLUDE, (_, name) => resolveIncludes(ShaderChunk[name]));
@@ -41,7 +40,8 @@ export function checkShaderSource(source) {
   for (const match of includes) {
     if (isChunk(match[1])) expanded += chunkLength(match[1]) - match[0].length;
     else if (
-      errors.push(locate(lineOf(match.index), `#include <${match[1]}> names no three.js shader chunk`)) >= MAX_ERRORS
+      errors.push(locate(lineOf(match.index), `#include <${match[1]}> names no three.js shader chunk`)) >=
+      MAX_GUARD_ERRORS
     )
       break;
   }

@@ -9,10 +9,9 @@
  * - spp=N       samples per pixel an accumulating scene gathers before `ready` resolves;
  *               clamped to [1, 65536] (with a warning)
  */
-export const SPP_RANGE = [1, 65536];
+import { MAX_FRAME } from '../runtime/limits.js';
 
-/** The largest frame number: `frame` is a 32-bit signed int in GLSL. */
-export const MAX_FRAME = 2 ** 31 - 1;
+export const SPP_RANGE = [1, 65536];
 
 const DECIMAL = /^\s*[+-]?(\d+(\.\d*)?|\.\d+)(e[+-]?\d+)?\s*$/i;
 

@@ -3,7 +3,7 @@
  * the render scale and adaptive resolution, read from the query (?quality=NAME, one
  * parameter per knob such as ?steps=64&eps=0.001&omega=1.2, ?view=steps, ?scale=0.5,
  * ?adaptive=1&target=33) and turned into defines and uniforms. The knob table comes from
- * the demo (e.g. demos/raymarchQuality.js); nothing here knows a chunk.
+ * the demo (e.g. shaders/raymarch/quality.js); nothing here knows a chunk.
  */
 import { parseDecimal } from './captureParams.js';
 
@@ -154,10 +154,10 @@ export function rebuildScene(stage, scene, state, extraDefines = {}) {
   return stage.setShader(inputs.fragmentShader, inputs.defines, inputs.refinedDefines);
 }
 
-/** Sets the accumulator's side of the knobs that have one (`accumulator: 'samplesPerFrame'`). */
+/** Sets the stage's side of the knobs that have one (`accumulator: 'samplesPerFrame'`: see Stage.setSampling). */
 export function applyStageKnobs(stage, quality, state) {
   for (const knob of quality?.knobs ?? []) {
     const value = state.values[knob.name];
-    if (knob.accumulator && stage.accumulator && value !== undefined) stage.accumulator[knob.accumulator] = value;
+    if (knob.accumulator && value !== undefined) stage.setSampling({ [knob.accumulator]: value });
   }
 }

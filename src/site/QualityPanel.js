@@ -24,7 +24,7 @@ export class QualityPanel {
     const samples = this.gui.add(this.readout, 'samples').name('samples').disable().listen();
     samples.domElement.title = 'samples per pixel / the goal; the preset a still scene refines at';
     this.showSamples = () => (this.readout.samples = samplesText(stage, refinedPreset(quality, state)));
-    stage.drawListeners.add(this.showSamples);
+    this.offDraw = stage.onDraw(this.showSamples);
     if (quality) this.addKnobs(quality, state, rebuild);
     this.addResolution();
   }
@@ -84,7 +84,8 @@ export class QualityPanel {
   addResolution() {
     const stage = this.stage;
     const resolution = this.gui.addFolder('resolution');
-    const res = { scale: stage.resolutionScale, adaptive: stage.adaptive.enabled, target: stage.adaptive.targetMs };
+    const { adaptive } = stage.stats();
+    const res = { scale: stage.resolutionScale, adaptive: adaptive.enabled, target: adaptive.targetMs };
     const scale = resolution
       .add(res, 'scale', 0.1, 1, 0.01)
       .decimals(2)
@@ -115,7 +116,7 @@ export class QualityPanel {
   }
 
   dispose() {
-    this.stage.drawListeners.delete(this.showSamples);
+    this.offDraw();
     clearInterval(this.interval);
     this.gui.destroy();
   }
@@ -123,8 +124,9 @@ export class QualityPanel {
 
 /** Samples per pixel so far and the goal; for a refining scene drawn one preset up, that preset. */
 function samplesText(stage, up) {
-  if (!stage.accumulator && !stage.refiner) return '1 · refinement off';
-  if (!stage.accumulator && !stage.refiner.active) return `1 · ${stage.animated ? 'animated' : 'not refined'}`;
-  const stepped = up && !stage.accumulator && stage.refiner.steppedUp && stage.targetSamples > 1;
+  const sampling = stage.sampling();
+  if (!sampling && !stage.refines) return '1 · refinement off';
+  if (!sampling) return `1 · ${stage.animated ? 'animated' : 'not refined'}`;
+  const stepped = up && sampling.steppedUp && sampling.goal > 1;
   return `${stage.samples} / ${stage.targetSamples}${stepped ? ` · ${up}` : ''}${stage.converging ? '' : ' · done'}`;
 }

@@ -53,8 +53,8 @@ export function runDemo(demo) {
   applyPageParams(stage, params, search);
   addPanels({ demo, stage, source, search, capture });
   if (params.t !== null || params.frame !== null) stage.freeze(params.t ?? 0, params.frame ?? 0);
-  if (stage.accumulator) showSamples(stage, capture, params.spp);
-  else if (stage.refiner) stage.refiner.target = params.spp;
+  stage.setTargetSamples(params.spp);
+  if (stage.sampling()?.kind === 'accumulation') showSamples(stage, capture);
   whenDrawn(stage, params.spp).then((frame) => resolveReady({ ...frame, errors }));
   stage.start();
   // Dev server: the glslify plugin sends each rebuilt bundle with the text it replaces.
@@ -121,10 +121,10 @@ async function whenDrawn(stage, spp) {
 }
 
 /** An accumulating scene says how many samples it has, and warns when its targets are not float32. */
-function showSamples(stage, capture, spp) {
-  stage.accumulator.target = spp;
-  if (stage.accumulator.precision !== 'float32') {
-    const warning = `raylab: float32 render targets unavailable, accumulating in ${stage.accumulator.precision}; expect banding`;
+function showSamples(stage, capture) {
+  const { precision } = stage.sampling();
+  if (precision !== 'float32') {
+    const warning = `raylab: float32 render targets unavailable, accumulating in ${precision}; expect banding`;
     console.warn(warning);
     const note = document.createElement('p');
     note.className = 'precision-warning';
@@ -135,7 +135,7 @@ function showSamples(stage, capture, spp) {
   const counter = document.createElement('p');
   counter.className = 'samples';
   document.querySelector('.info')?.append(counter);
-  stage.drawListeners.add(({ samples }) => {
+  stage.onDraw(({ samples }) => {
     counter.textContent = `${samples} sample${samples === 1 ? '' : 's'} per pixel${stage.converging ? '' : ' (done)'}`;
   });
 }

@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { raymarchQuality } from '../../demos/raymarchQuality.js';
+import { raymarchQuality } from '../../shaders/raymarch/quality.js';
 import { refinedDefines } from '../../src/scene/quality.js';
 
 const scene = { fragmentShader: 'void main() {}', defines: { SCENE_CLIP: 1 }, quality: raymarchQuality };

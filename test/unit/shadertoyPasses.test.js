@@ -1,11 +1,9 @@
 import { describe, expect, it } from 'vitest';
+import { ShadertoyFormatError, markupPasses, parseShadertoyJson } from '../../src/element/shadertoyPasses.js';
 import {
-  MAX_CODE_CHARS,
-  MAX_JSON_CHARS,
-  ShadertoyFormatError,
-  markupPasses,
-  parseShadertoyJson,
-} from '../../src/element/shadertoyPasses.js';
+  MAX_SHADERTOY_CODE_CHARS as MAX_CODE_CHARS,
+  MAX_SHADERTOY_JSON_CHARS as MAX_JSON_CHARS,
+} from '../../src/runtime/limits.js';
 
 // Trivial hand-written GLSL: only the strings' identity matters here.
 const IMAGE = 'void mainImage(out vec4 c, in vec2 f) { c = vec4(1.0); }';

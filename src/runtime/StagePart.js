@@ -1,0 +1,71 @@
+/**
+ * A part of a Stage: something beside the scene's own pass that takes a share of each frame
+ * (three.js's Pass under an EffectComposer is the model). Every hook is a no-op here; a part
+ * overrides the ones it needs. The Stage keeps its parts in a list, asks each one the same
+ * questions and names none of them; docs/architecture.md has an example.
+ *
+ * A frame, as `draw(frame)` gets it: `{ renderer, width, height, frozen, changed }`, where
+ * `changed` says the scene, a uniform, the size or input changed since the last frame.
+ */
+export class StagePart {
+  /** Bytes of float render targets each pixel of the frame costs (counted against the float-target cap). */
+  get bytesPerPixel() {
+    return 0;
+  }
+
+  /** Bytes of render targets whose size does not follow the frame's (a cubemap's faces, say). */
+  get fixedBytes() {
+    return 0;
+  }
+
+  /** Whether the part changes the picture while the clock runs, so that the stage keeps drawing. */
+  get animates() {
+    return false;
+  }
+
+  /** Whether the part draws into targets of its own before the scene's pass, which reads them (an export runs it too). */
+  get prepass() {
+    return false;
+  }
+
+  /** The fraction of each side the frame is drawn at, for this part (a draft while dragged, adaptive resolution). */
+  get scale() {
+    return 1;
+  }
+
+  /**
+   * What the part gathers, when it gathers samples per pixel; else null.
+   * @param {boolean} frozen whether the clock is frozen (a capture)
+   * @returns {{ kind: string, samples: number, goal: number, precision?: string, steppedUp?: boolean }|null}
+   */
+  sampling(frozen) {
+    return null;
+  }
+
+  /** Takes the options of Stage.setSampling that concern it: `target`, `samplesPerFrame`, `maxPerFrame`. */
+  setSampling(options) {}
+
+  /**
+   * Draws the part's share of a frame. @returns {boolean} true when it drew the frame's output,
+   * so that the parts after it and the scene's own pass are skipped
+   */
+  draw(frame) {
+    return false;
+  }
+
+  /**
+   * Hears the median time of recent frames. @returns {boolean} whether the part changed what
+   * the next frame will be (its scale, say), so that one is due
+   */
+  timed(ms) {
+    return false;
+  }
+
+  /** Forgets what it gathered (the scene changed). */
+  reset() {}
+
+  /** After a lost context: its programs and targets are gone. */
+  restore() {}
+
+  dispose() {}
+}
