@@ -1,5 +1,7 @@
 // Shadertoy programs from JSON (API or site export) or <script data-pass> markup, normalized to plain data.
 // Id tables, sampler rules and pass order follow the site's effect.js.
+import { MAX_SHADERTOY_BUFFERS, MAX_SHADERTOY_CODE_CHARS, MAX_SHADERTOY_JSON_CHARS } from '../runtime/limits.js';
+import { channelKind, jsonKind, LIVE_KINDS, URL_KINDS } from './channels/index.js';
 
 export class ShadertoyFormatError extends Error {
   constructor(message) {
@@ -8,29 +10,25 @@ export class ShadertoyFormatError extends Error {
   }
 }
 
-export const MAX_JSON_CHARS = 2_000_000;
-export const MAX_CODE_CHARS = 256 * 1024;
-const MAX_BUFFERS = 4;
 const LETTERS = ['A', 'B', 'C', 'D'];
 // The site's hashed ids for Buffers A..D; the API uses 257..260. A Map, so that '__proto__' matches nothing.
 const SITE_BUFFER_IDS = ['4dXGR8', 'XsXGR8', '4sXGR8', 'XdfGR8'];
 const BUFFER_IDS = new Map(LETTERS.flatMap((l, i) => [String(257 + i), SITE_BUFFER_IDS[i]].map((id) => [id, l])));
 const CUBE_A_ID = '4dX3Rr';
 const CUBE_A = 'Cube A'; // the cube pass's name, and its key among the buffers
-const KINDS = ['buffer', 'keyboard', 'texture', 'cubemap', 'volume', 'video', 'music', 'webcam', 'mic'];
-const KIND_ALIASES = new Map([['musicstream', 'music']]);
 const NAMED_TYPES = { Image: 'image', Common: 'common', 'Cube A': 'cubemap', Sound: 'sound' };
 const FILTERS = ['nearest', 'linear', 'mipmap'];
 const WRAPS = ['clamp', 'repeat'];
-const URL_KINDS = ['texture', 'cubemap', 'video', 'volume'];
 
 const fail = (message) => {
   throw new ShadertoyFormatError(message);
 };
 
-// The keyboard is a 256×3 R8 texture the site always samples nearest/clamp, whatever the JSON says.
-const KEYBOARD_SAMPLER = { filter: 'nearest', wrap: 'clamp', vflip: false, srgb: false };
-const keyboardChannel = () => ({ kind: 'keyboard', buffer: null, path: null, sampler: { ...KEYBOARD_SAMPLER } });
+/** A channel of a kind in the registry: one the element makes (the keyboard) has no path, and a fixed sampler wins. */
+function kindChannel(name, path, sampler) {
+  const { live, fixedSampler } = channelKind(name);
+  return { kind: name, buffer: null, path: live ? null : path, sampler: fixedSampler ? { ...fixedSampler } : sampler };
+}
 
 /** The site's Sampler2Renderer: strict string compares, anything else is the default. */
 function readSampler(raw) {
@@ -45,13 +43,15 @@ function readSampler(raw) {
 
 function checkCode(code, label) {
   if (typeof code !== 'string') fail(`${label} has no code string`);
-  if (code.length > MAX_CODE_CHARS) fail(`${label} code is ${code.length} characters, over ${MAX_CODE_CHARS}`);
+  if (code.length > MAX_SHADERTOY_CODE_CHARS)
+    fail(`${label} code is ${code.length} characters, over ${MAX_SHADERTOY_CODE_CHARS}`);
 }
 
 function checkCounts(images, buffers) {
   if (images === 0) fail('The shader has no image pass');
   if (images > 1) fail(`The shader has ${images} image passes; one is allowed`);
-  if (buffers > MAX_BUFFERS) fail(`The shader has ${buffers} buffer passes; at most ${MAX_BUFFERS} are allowed`);
+  if (buffers > MAX_SHADERTOY_BUFFERS)
+    fail(`The shader has ${buffers} buffer passes; at most ${MAX_SHADERTOY_BUFFERS} are allowed`);
 }
 
 function claimLetters(letters) {
@@ -104,7 +104,8 @@ function cubeChannel(label, sampler, ctx) {
 
 function unwrap(value, warnings) {
   if (typeof value === 'string') {
-    if (value.length > MAX_JSON_CHARS) fail(`The JSON is ${value.length} characters, over ${MAX_JSON_CHARS}`);
+    if (value.length > MAX_SHADERTOY_JSON_CHARS)
+      fail(`The JSON is ${value.length} characters, over ${MAX_SHADERTOY_JSON_CHARS}`);
     try {
       value = JSON.parse(value);
     } catch (error) {
@@ -138,7 +139,7 @@ function bufferLetter(pass, index) {
 
 function jsonChannel(input, label, ctx) {
   const raw = input.ctype ?? input.type;
-  const kind = KIND_ALIASES.get(raw) ?? raw;
+  const kind = jsonKind(raw);
   const src = input.src ?? input.filepath;
   const path = typeof src === 'string' ? src : null;
   const sampler = readSampler(input.sampler);
@@ -148,9 +149,8 @@ function jsonChannel(input, label, ctx) {
     const letter = BUFFER_IDS.get(id) ?? ctx.outputs.get(id) ?? (previz ? LETTERS[previz[1]] : null);
     return bufferChannel(letter, id, label, sampler, ctx);
   }
-  if (kind === 'keyboard') return keyboardChannel();
   if (kind === 'cubemap' && ctx.cubeOutputs.has(id)) return cubeChannel(label, sampler, ctx);
-  if (KINDS.includes(kind)) return { kind, buffer: null, path, sampler };
+  if (kind) return kindChannel(kind, path, sampler);
   ctx.warnings.push(`${label} from an input of unknown type "${raw}": black`);
   return { kind: 'unknown', buffer: null, path, sampler };
 }
@@ -221,12 +221,12 @@ function markupChannel(value, dataset, i, label, ctx) {
   const reads = `${label} reads channel ${i}`;
   const buffer = /^buffer-([a-d])$/i.exec(value);
   if (buffer) return bufferChannel(buffer[1].toUpperCase(), null, reads, sampler, ctx);
-  if (value === 'keyboard') return keyboardChannel();
   if (value === 'cube-a') return cubeChannel(reads, sampler, ctx);
+  if (LIVE_KINDS.includes(value)) return kindChannel(value, null, sampler);
   const colon = value.indexOf(':');
   const kind = value.slice(0, colon);
   const path = value.slice(colon + 1).trim();
-  if (colon > 0 && URL_KINDS.includes(kind) && path) return { kind, buffer: null, path, sampler };
+  if (colon > 0 && URL_KINDS.includes(kind) && path) return kindChannel(kind, path, sampler);
   ctx.warnings.push(`${reads} from "${value}", which is not a known input: black`);
   return { kind: 'unknown', buffer: null, path: null, sampler };
 }

@@ -1,14 +1,15 @@
 import { Data3DTexture, FloatType, RedFormat, RGFormat, RGBAFormat, UnsignedByteType } from 'three';
+import { MAX_VOLUME_BYTES } from '../runtime/limits.js';
 
 // Shadertoy's 3D noise volumes (Grey Noise3D, RGBA Noise3D: 32³, one byte a channel) are
 // only random numbers: seeded stand-ins of the same size and format, by path, and channels.
-export const VOLUME_NOISE = {
-  '/media/a/27012b4eadd0c3ce12498b867058e4f717ce79e10a99568cca461682d84a4b04.bin': 1,
-  '/media/a/aea6b99da1d53055107966b59ac5444fc8bc7b3ce2d0bbb6a4a3cbae1d97f3aa.bin': 4,
-};
+// A Map, so that a path named 'constructor' is no noise volume.
+export const VOLUME_NOISE = new Map([
+  ['/media/a/27012b4eadd0c3ce12498b867058e4f717ce79e10a99568cca461682d84a4b04.bin', 1],
+  ['/media/a/aea6b99da1d53055107966b59ac5444fc8bc7b3ce2d0bbb6a4a3cbae1d97f3aa.bin', 4],
+]);
 
 const FORMATS = { 1: RedFormat, 2: RGFormat, 4: RGBAFormat };
-export const MAX_VOLUME_BYTES = 64 * 1024 * 1024;
 
 /** A 32³ stand-in of `channels` channels from seeded bytes (`noiseBytes(count, seed)`). */
 export function volumeNoise(channels, noiseBytes) {

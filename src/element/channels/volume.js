@@ -1,0 +1,16 @@
+import { Data3DTexture } from 'three';
+import { loadVolume, VOLUME_NOISE, volumeNoise } from '../shadertoyVolume.js';
+import { givenInMedia, noiseBytes, resolvePath } from './shared.js';
+
+/** Shadertoy's Noise3D as a seeded stand-in unless el.media gives the file; else the `.bin` by URL or ArrayBuffer. */
+function load(path, where) {
+  if (VOLUME_NOISE.has(path) && !givenInMedia(path, where))
+    return Promise.resolve(volumeNoise(VOLUME_NOISE.get(path), noiseBytes));
+  return loadVolume(resolvePath(path, where));
+}
+
+/** One magenta texel: a sampler3D cannot be bound to the 2D checker. */
+const placeholder = () => new Data3DTexture(new Uint8Array([255, 0, 255, 255]), 1, 1, 1);
+
+/** `volume:path`: a 3D texture in Shadertoy's `.bin` layout, declared sampler3D. */
+export const volume = { samplerType: 'sampler3D', load, placeholder };
