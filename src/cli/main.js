@@ -1,8 +1,9 @@
 import fs from 'node:fs';
 import { Command, InvalidArgumentError } from 'commander';
+import { MAX_DIFF_SHARE, PIXEL_THRESHOLD } from '../testing/compare.js';
 import { testScenes } from '../testing/suite.js';
 import { initProject } from './init.js';
-import { render } from './render.js';
+import { outputChoices, render } from './render.js';
 import { formatTable, progress } from './table.js';
 
 const { version } = JSON.parse(fs.readFileSync(new URL('../../package.json', import.meta.url), 'utf8'));
@@ -146,13 +147,13 @@ function program() {
       '--threshold <t>',
       "pixelmatch's per-pixel threshold",
       parsed((t) => number(t, 'threshold')),
-      0.1,
+      PIXEL_THRESHOLD,
     )
     .option(
       '--max-diff <share>',
       'the share of differing pixels that fails',
       parsed((v) => number(v, 'max-diff')),
-      0.001,
+      MAX_DIFF_SHARE,
     )
     .option('--goldens <dir>', 'where the goldens are (default: <dir>/goldens)')
     .addHelpText(
@@ -164,7 +165,10 @@ function program() {
     .command('render')
     .argument('<target>', 'a gallery demo (csg), a scene .glsl, a Shadertoy .json, or a page URL')
     .description('Render a still (.png), a video (.webm, .mp4), a GIF or numbered PNGs (dir/) of exact frames')
-    .requiredOption('-o, --output <file>', 'out.png, out.webm, out.mp4, out.gif or frames/')
+    .requiredOption(
+      '-o, --output <file>',
+      outputChoices('frames/', (extension) => `out${extension}`),
+    )
     .option(
       '--t <seconds>',
       'the time of a still',

@@ -2,16 +2,20 @@ import fs from 'node:fs';
 import path from 'node:path';
 import { launch } from '../testing/browser.js';
 import { closeHostPage, openScene } from '../testing/scene.js';
+import { formatOfExtension, SINKS } from '../export/sinks.js';
 
-const VIDEO = { '.webm': 'webm', '.mp4': 'mp4', '.gif': 'gif' };
+/** What `-o` may end with, as the error and the help name them: ".png, …, .gif or a folder/". */
+export function outputChoices(folder = 'a folder/', file = (extension) => extension) {
+  const choices = Object.values(SINKS).map(({ extension }) => (extension === '/' ? folder : file(extension)));
+  return `${choices.slice(0, -1).join(', ')} or ${choices.at(-1)}`;
+}
 
-/** What `-o` asks for: a PNG, a video or GIF, or a folder of numbered PNGs. */
-export function outputKind(output) {
-  if (output.endsWith('/') || (fs.existsSync(output) && fs.statSync(output).isDirectory())) return 'frames';
-  const extension = path.extname(output).toLowerCase();
-  if (extension === '.png') return 'still';
-  if (VIDEO[extension]) return VIDEO[extension];
-  throw new Error(`-o ${output}: want .png, .webm, .mp4, .gif or a folder/`);
+/** The format `-o` asks for (a key of SINKS): by its extension, or 'frames' for a folder. */
+export function outputFormat(output) {
+  const folder = output.endsWith('/') || (fs.existsSync(output) && fs.statSync(output).isDirectory());
+  const format = formatOfExtension(folder ? '/' : path.extname(output));
+  if (!format) throw new Error(`-o ${output}: want ${outputChoices()}`);
+  return format;
 }
 
 /** Opens what to render: a URL (a demo page or any page with a <raylab-scene>), a gallery demo, a .glsl or a Shadertoy .json. */
@@ -75,7 +79,8 @@ async function exportInPage({ kind, options }) {
  * @returns {Promise<string[]>} the files written
  */
 export async function render(target, options) {
-  const kind = outputKind(options.output);
+  const format = outputFormat(options.output);
+  const sink = SINKS[format];
   const [width, height] = options.size;
   const browser = await launch();
   try {
@@ -94,16 +99,16 @@ export async function render(target, options) {
       time: options.time,
       ...(options.frame === undefined || options.frame === null ? {} : { frame: options.frame }),
     };
-    if (kind === 'still') return [await write(options.output, still, 'still')];
+    if (sink.kind === 'still') return [await write(options.output, still, 'still')];
     const [first, last] = options.frames ?? [0, Math.round(options.fps * 2)];
-    if (kind !== 'frames') {
-      const video = { ...base, format: kind, fps: options.fps, start: first / options.fps, startFrame: first };
+    if (sink.kind === 'video') {
+      const video = { ...base, format, fps: options.fps, start: first / options.fps, startFrame: first };
       return [await write(options.output, { ...video, duration: (last - first) / options.fps }, 'video')];
     }
     const files = [];
     tiles = false;
     for (let k = first; k < last; k++) {
-      const file = path.join(options.output, `frame-${String(k).padStart(5, '0')}.png`);
+      const file = path.join(options.output, `frame-${String(k).padStart(5, '0')}${SINKS[sink.frame].extension}`);
       files.push(await write(file, { ...base, time: k / options.fps, frame: k }, 'still'));
       options.onProgress?.(k - first + 1, last - first);
     }

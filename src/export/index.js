@@ -1,36 +1,22 @@
 /**
  * Export of a Stage's scene: a PNG still at any size (runtime/Exporter.js renders it in
  * tiles), and video of exact frames: the clock steps by 1/fps per frame however slow the
- * scene, each frame rendered like a still, encoded with WebCodecs into WebM or MP4 by
- * mediabunny, or into a GIF by gifenc. Used by <raylab-scene> (el.snapshot, el.record),
- * the demo pages' Export panel and `raylab render`.
+ * scene, each frame rendered like a still, then encoded by its format's sink (sinks.js:
+ * WebM or MP4 through WebCodecs and mediabunny, GIF through gifenc). Used by <raylab-scene>
+ * (el.snapshot, el.record), the demo pages' Export panel and `raylab render`.
  */
-import {
-  BufferTarget,
-  canEncodeVideo,
-  Mp4OutputFormat,
-  Output,
-  QUALITY_VERY_HIGH,
-  VideoSample,
-  VideoSampleSource,
-  WebMOutputFormat,
-} from 'mediabunny';
-import { applyPalette, GIFEncoder, quantize } from 'gifenc';
 import { Exporter, exportSizeProblem } from '../runtime/Exporter.js';
+import { MAX_EXPORT_FPS, MAX_EXPORT_FRAMES } from '../runtime/limits.js';
+import { openSink } from './openSink.js';
+import { formatsOf } from './sinks.js';
 
-export { exportSizeProblem, MAX_EXPORT_PIXELS } from '../runtime/Exporter.js';
+export { exportSizeProblem } from '../runtime/Exporter.js';
+export { MAX_EXPORT_PIXELS } from '../runtime/limits.js';
 
-/** Codecs tried in order for each container: the first this browser can encode at the size wins. */
-const CODECS = { webm: ['vp9', 'av1', 'vp8'], mp4: ['avc', 'vp9', 'av1'] };
-export const FORMATS = ['webm', 'mp4', 'gif'];
-
-function imageBlob(image, type = 'image/png') {
-  const canvas = Object.assign(document.createElement('canvas'), { width: image.width, height: image.height });
-  canvas.getContext('2d').putImageData(image, 0, 0);
-  return new Promise((resolve, reject) =>
-    canvas.toBlob((blob) => (blob ? resolve(blob) : reject(new Error('the browser made no PNG'))), type),
-  );
-}
+/** The formats `record` encodes. */
+export const FORMATS = formatsOf('video');
+/** The format `snapshot` encodes. */
+const STILL = formatsOf('still')[0];
 
 /** The size an export asks for: as given, else the stage's canvas. */
 function sizeOf(stage, { width, height }) {
@@ -45,12 +31,11 @@ function sizeOf(stage, { width, height }) {
 export async function snapshot(stage, options = {}) {
   const exporter = new Exporter(stage);
   try {
-    const image = await exporter.still({
-      ...options,
-      ...sizeOf(stage, options),
-      time: options.time ?? stage.uniforms.time.value,
-    });
-    return await imageBlob(image);
+    const size = sizeOf(stage, options);
+    const image = await exporter.still({ ...options, ...size, time: options.time ?? stage.uniforms.time.value });
+    const sink = await openSink(STILL, size);
+    await sink.add(image, 0);
+    return await sink.finish();
   } finally {
     exporter.dispose();
   }
@@ -69,12 +54,13 @@ export async function record(stage, options = {}) {
   const startFrame = options.startFrame ?? Math.round(start * fps);
   const { width, height } = sizeOf(stage, options);
   if (!FORMATS.includes(format)) throw new RangeError(`format ${format}: want ${FORMATS.join(', ')}`);
-  if (!(fps > 0 && fps <= 240)) throw new RangeError(`fps ${fps}: want 0 < fps <= 240`);
+  if (!(fps > 0 && fps <= MAX_EXPORT_FPS)) throw new RangeError(`fps ${fps}: want 0 < fps <= ${MAX_EXPORT_FPS}`);
   const count = Math.round(fps * duration);
-  if (!(count >= 1 && count <= 100_000)) throw new RangeError(`${count} frames: want 1 to 100000`);
+  if (!(count >= 1 && count <= MAX_EXPORT_FRAMES))
+    throw new RangeError(`${count} frames: want 1 to ${MAX_EXPORT_FRAMES}`);
   const problem = exportSizeProblem(width, height);
   if (problem) throw new RangeError(`cannot export ${problem}`);
-  const sink = format === 'gif' ? gifSink(width, height, fps) : await videoSink(format, width, height, fps);
+  const sink = await openSink(format, { width, height, fps });
   const exporter = new Exporter(stage);
   try {
     for (let k = 0; k < count; k++) {
@@ -89,62 +75,6 @@ export async function record(stage, options = {}) {
   } finally {
     exporter.dispose();
   }
-}
-
-/** WebM or MP4 through WebCodecs: the first codec of the container's list that encodes at this size. */
-async function videoSink(format, width, height, fps) {
-  let codec = null;
-  for (const candidate of CODECS[format])
-    if (await canEncodeVideo(candidate, { width, height }).catch(() => false)) {
-      codec = candidate;
-      break;
-    }
-  if (!codec)
-    throw new Error(`this browser cannot encode ${format} at ${width}×${height} (tried ${CODECS[format].join(', ')})`);
-  const target = new BufferTarget();
-  const output = new Output({ format: format === 'mp4' ? new Mp4OutputFormat() : new WebMOutputFormat(), target });
-  const source = new VideoSampleSource({ codec, quality: QUALITY_VERY_HIGH, keyFrameInterval: 1 });
-  output.addVideoTrack(source, { frameRate: fps });
-  await output.start();
-  return {
-    codec,
-    async add(image, k) {
-      const sample = new VideoSample(image.data, {
-        format: 'RGBA',
-        codedWidth: width,
-        codedHeight: height,
-        timestamp: k / fps,
-        duration: 1 / fps,
-      });
-      try {
-        await source.add(sample);
-      } finally {
-        sample.close();
-      }
-    },
-    async finish() {
-      await output.finalize();
-      return new Blob([target.buffer], { type: format === 'mp4' ? 'video/mp4' : 'video/webm' });
-    },
-    cancel: () => output.cancel().catch(() => {}),
-  };
-}
-
-/** A looping GIF (centisecond delays, as the format has): a palette of 256 per frame. */
-function gifSink(width, height, fps) {
-  const gif = GIFEncoder();
-  const delay = Math.max(2, Math.round(100 / fps)) * 10;
-  return {
-    add(image) {
-      const palette = quantize(image.data, 256);
-      gif.writeFrame(applyPalette(image.data, palette), width, height, { palette, delay, repeat: 0 }); // 0: loop forever
-    },
-    finish() {
-      gif.finish();
-      return new Blob([gif.bytes()], { type: 'image/gif' });
-    },
-    cancel() {},
-  };
 }
 
 /** A Blob as base64 text (what `raylab render` carries out of the page). */

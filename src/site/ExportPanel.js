@@ -1,4 +1,5 @@
 import GUI from 'lil-gui';
+import { SINKS } from '../export/sinks.js';
 
 const STILL_UNITS = 'tiles';
 
@@ -6,10 +7,11 @@ const STILL_UNITS = 'tiles';
 const duration = (seconds) => (seconds < 90 ? `${Math.ceil(seconds)} s` : `${Math.round(seconds / 60)} min`);
 
 /**
- * A demo page's Export panel (lil-gui, closed at first): a still (PNG), a video (WebM) or a
- * GIF of the scene as it is now, the edited shader included, at a size, samples per pixel,
- * fps and duration of the visitor's choosing; a progress line with the count and the time
- * left, and Cancel. The encoders (src/export/) load on the first export.
+ * A demo page's Export panel (lil-gui, closed at first): the scene as it is now, the edited
+ * shader included, in each format the sinks registry offers the panel (a still (PNG), a
+ * video (WebM) or a GIF), at a size, samples per pixel, fps and duration of the visitor's
+ * choosing; a progress line with the count and the time left, and Cancel. The encoders
+ * (src/export/sinks/) load on the first export.
  */
 export class ExportPanel {
   constructor({ container, stage, name }) {
@@ -23,37 +25,35 @@ export class ExportPanel {
     this.gui.add(s, 'spp', 1, 256, 1).name('samples / pixel');
     this.gui.add(s, 'fps', 1, 60, 1);
     this.gui.add(s, 'seconds', 0.1, 60, 0.1).name('duration (s)');
-    const actions = {
-      still: () => this.run('still'),
-      video: () => this.run('webm'),
-      gif: () => this.run('gif'),
-      cancel: () => this.controller?.abort(),
-    };
-    this.gui.add(actions, 'still').name('still (PNG)');
-    this.gui.add(actions, 'video').name('video (WebM)');
-    this.gui.add(actions, 'gif').name('GIF');
+    // The formats offered: the registry's panel entries, each a button named by its label.
+    const actions = { cancel: () => this.controller?.abort() };
+    for (const [format, sink] of Object.entries(SINKS).filter(([, sink]) => sink.panel)) {
+      actions[format] = () => this.run(format);
+      this.gui.add(actions, format).name(sink.label);
+    }
     this.gui.add(actions, 'cancel').name('cancel');
     this.gui.add(s, 'progress').name('progress').disable().listen();
   }
 
-  async run(kind) {
+  async run(format) {
     if (this.controller) return; // one export at a time
     const s = this.settings;
+    const sink = SINKS[format];
     this.controller = new AbortController();
     const started = performance.now();
     const onProgress = (done, total) => {
       const left = ((performance.now() - started) / 1000 / done) * (total - done);
-      s.progress = `${done}/${total} ${kind === 'still' ? STILL_UNITS : 'frames'}, ${duration(left)} left`;
+      s.progress = `${done}/${total} ${sink.kind === 'still' ? STILL_UNITS : 'frames'}, ${duration(left)} left`;
     };
     const options = { width: s.width, height: s.height, spp: s.spp, signal: this.controller.signal, onProgress };
     try {
       s.progress = 'starting';
       const { record, snapshot } = await import('../export/index.js');
       const blob =
-        kind === 'still'
+        sink.kind === 'still'
           ? await snapshot(this.stage, options)
-          : await record(this.stage, { ...options, format: kind, fps: s.fps, duration: s.seconds });
-      download(blob, `${this.name}.${kind === 'still' ? 'png' : kind}`);
+          : await record(this.stage, { ...options, format, fps: s.fps, duration: s.seconds });
+      download(blob, `${this.name}${sink.extension}`);
       s.progress = `done in ${duration((performance.now() - started) / 1000)}`;
     } catch (error) {
       s.progress = error.name === 'AbortError' ? 'cancelled' : `failed: ${error.message}`;

@@ -1,5 +1,5 @@
 import { describe, expect, inject, it } from 'vitest';
-import { useBrowser } from '../../src/harness/useBrowser.js';
+import { useBrowser } from '../helpers/useBrowser.js';
 import { countGlObjects } from '../helpers/glObjects.js';
 
 // Export (src/export/, runtime/Exporter.js) through <raylab-scene> on the element fixture
@@ -23,7 +23,7 @@ async function openScene(source = SCENE) {
   page.on('pageerror', (e) => problems.push(e.message));
   page.on('console', (m) => m.type() === 'error' && problems.push(m.text()));
   await page.setViewport({ width: 400, height: 300, deviceScaleFactor: 1 });
-  await page.goto(`${siteUrl}test/fixtures/element/`, { waitUntil: 'load' });
+  await page.goto(`${siteUrl}fixtures/element/`, { waitUntil: 'load' });
   await page.waitForFunction(() => window.raylabElement);
   await page.evaluate(async (source) => {
     const scene = document.createElement('raylab-scene');
@@ -180,6 +180,29 @@ describe('video and GIF', () => {
     const gif = readGif(Uint8Array.from(bytes));
     expect(gif).toMatchObject({ frames: 6, loop: 0 });
     expect(gif.delays).toEqual([100, 100, 100, 100, 100, 100]);
+    expect(problems).toEqual([]);
+    await page.close();
+  });
+
+  it('refuses a format, an fps or a frame count past its cap with a message, and makes MP4 of its type', async () => {
+    const { page, problems } = await openScene();
+    const result = await page.evaluate(async () => {
+      const scene = document.querySelector('raylab-scene');
+      const refusal = (options) => scene.record({ width: 16, height: 16, ...options }).catch((e) => e.message);
+      const mp4 = await scene.record({ fps: 4, duration: 0.5, width: 32, height: 32, format: 'mp4' });
+      return {
+        format: await refusal({ format: 'jpeg' }),
+        fps: await refusal({ fps: 241 }),
+        frames: await refusal({ fps: 240, duration: 1000 }),
+        mp4: [mp4.type, mp4.size > 0],
+      };
+    });
+    expect(result).toEqual({
+      format: 'format jpeg: want webm, mp4, gif',
+      fps: 'fps 241: want 0 < fps <= 240',
+      frames: '240000 frames: want 1 to 100000',
+      mp4: ['video/mp4', true],
+    });
     expect(problems).toEqual([]);
     await page.close();
   });

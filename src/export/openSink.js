@@ -1,0 +1,17 @@
+import { SINKS } from './sinks.js';
+
+/** Each sink's encoder module (sinks/*.js), loaded on first use: Vite splits them off, or inlines them in the element. */
+const ENCODERS = import.meta.glob('./sinks/*.js');
+
+/**
+ * An encoder for `format` at this size: its sink's module (SINKS[format].encoder) loaded,
+ * then opened.
+ * @returns {Promise<{ add(image: ImageData, k: number): unknown, finish(): Promise<Blob>|Blob, cancel(): void }>}
+ */
+export async function openSink(format, { width, height, fps }) {
+  const sink = SINKS[format];
+  const load = sink?.encoder && ENCODERS[`./sinks/${sink.encoder}.js`];
+  if (!load) throw new RangeError(`format ${format}: no encoder`);
+  const { open } = await load();
+  return open({ format, ...sink }, { width, height, fps });
+}
