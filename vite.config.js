@@ -4,12 +4,13 @@ import { fileURLToPath } from 'node:url';
 import { build, defineConfig } from 'vite';
 import { demoPath, demos, pages } from './demos/demos.js';
 import { glslify } from './src/glsl/vitePlugin.js';
+import { demoPageFile, demoPages } from './src/site/demoPages.js';
 
 const root = path.dirname(fileURLToPath(import.meta.url));
 
-/** Pages in test/fixtures/<name>/index.html join the build in test mode only. */
+/** Pages in fixtures/<name>/index.html join the build in test mode only. */
 function fixturePages() {
-  const dir = path.join(root, 'test/fixtures');
+  const dir = path.join(root, 'fixtures');
   if (!fs.existsSync(dir)) return {};
   return Object.fromEntries(
     fs
@@ -94,7 +95,7 @@ export default defineConfig(({ mode }) =>
     ? elementBuild()
     : {
         base: './',
-        plugins: [glslify(), demoManifest(), elementModule()],
+        plugins: [demoPages(root), glslify(), demoManifest(), elementModule()],
         resolve: {
           // The in-page editor's glslify-bundle reads GLSL ES 3.00, as the Node build's does
           // (src/glsl/tokenizerEs300.cjs, which src/glsl/bundle.js installs the same way in Node).
@@ -108,7 +109,8 @@ export default defineConfig(({ mode }) =>
           rollupOptions: {
             input: {
               gallery: path.join(root, 'index.html'),
-              ...Object.fromEntries(demos.map((d) => [d.slug, path.join(root, demoPath(d.slug), 'index.html')])),
+              // Made by demoPages from one shell: no demo folder holds an index.html.
+              ...Object.fromEntries(demos.map((d) => [d.slug, demoPageFile(root, d.slug)])),
               ...Object.fromEntries(pages.map((p) => [p.slug, path.join(root, demoPath(p.slug), 'index.html')])),
               ...(mode === 'test' ? fixturePages() : {}),
             },

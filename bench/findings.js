@@ -96,7 +96,7 @@ function depthFinding(depth) {
   const fixed = best('fixed');
   const relative = best('relative');
   const ok = relative && (!fixed || relative.meanSteps < fixed.meanSteps);
-  return `- **Fixed against relative epsilon, depth range 1:170** (\`test/fixtures/depth-range\`, ω 1, 1024 steps allowed; "reaches the reference" = at most 0.5% of pixels off by more than 2/255): the cheapest fixed epsilon that does is ${fixed ? `${fixed.eps} at ${fmt(fixed.meanSteps)} mean steps` : 'none'}; the cheapest relative one ${relative ? `${relative.eps} × t at ${fmt(relative.meanSteps)} mean steps` : 'none'}. The claim "relative reaches it in fewer steps than any fixed epsilon" ${verdict(ok)}.`;
+  return `- **Fixed against relative epsilon, depth range 1:170** (\`fixtures/depth-range\`, ω 1, 1024 steps allowed; "reaches the reference" = at most 0.5% of pixels off by more than 2/255): the cheapest fixed epsilon that does is ${fixed ? `${fixed.eps} at ${fmt(fixed.meanSteps)} mean steps` : 'none'}; the cheapest relative one ${relative ? `${relative.eps} × t at ${fmt(relative.meanSteps)} mean steps` : 'none'}. The claim "relative reaches it in fewer steps than any fixed epsilon" ${verdict(ok)}.`;
 }
 
 // Over-relaxation on the depth-range scene, where rays march long.

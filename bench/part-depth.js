@@ -1,4 +1,4 @@
-// The bench's `depth` part, on a scene whose depth spans 1:170 (test/fixtures/depth-range):
+// The bench's `depth` part, on a scene whose depth spans 1:170 (fixtures/depth-range):
 // fixed against relative hit epsilon (steps not the limit, omega 1), and over-relaxation
 // where rays march long.
 import { maskDifference, measureSetting } from './measure.js';
@@ -74,7 +74,7 @@ async function relaxRows(bench, page, reference) {
 
 /** `{ depthRange, depthRelax }`: the rows of both sweeps on the depth-range scene. */
 export async function measureDepth(bench) {
-  const page = await bench.open('test/fixtures/depth-range/');
+  const page = await bench.open('fixtures/depth-range/');
   const { image, mask } = await measureSetting(page, { preset: 'reference' }, null);
   const reference = { image, mask };
   const depthRange = await epsilonRows(bench, page, reference);

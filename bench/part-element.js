@@ -55,10 +55,10 @@ async function addElements({ count, side, demo, shader, unshown }) {
 }
 
 export async function measureElement(bench) {
-  const fixture = `${bench.site.url}test/fixtures/element/`;
+  const fixture = `${bench.site.url}fixtures/element/`;
   const same = Math.round(Math.sqrt(MANY) * SMALL);
   const pages = [
-    { id: 'page:empty', label: 'empty pass, its own canvas', url: `test/fixtures/empty/?t=1&size=${SIDE}x${SIDE}` },
+    { id: 'page:empty', label: 'empty pass, its own canvas', url: `fixtures/empty/?t=1&size=${SIDE}x${SIDE}` },
     { id: 'element:empty', label: 'empty pass, one element', element: { count: 1, side: SIDE, shader: EMPTY } },
     {
       id: 'copy:empty',

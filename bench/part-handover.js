@@ -124,7 +124,7 @@ export async function measureHandover(bench) {
   for (let round = 0; round < ROUNDS; round++)
     for (const [id] of WAYS) {
       const page = await bench.browser.newPage();
-      await page.goto(`${bench.site.url}test/fixtures/element/`, { waitUntil: 'load' });
+      await page.goto(`${bench.site.url}fixtures/element/`, { waitUntil: 'load' });
       times[id].push(await page.evaluate(timeWay, id, MANY, SMALL, FRAMES));
       await page.close();
     }

@@ -60,7 +60,7 @@ const bench = { browser, site, open, log, quick, size: SIZE, rounds: ROUNDS, dra
 
 // The machine, the browser and its renderer, and the floor: an empty pass's time.
 async function measureMachine() {
-  const page = await open('test/fixtures/empty/');
+  const page = await open('fixtures/empty/');
   const gpuInfo = await page.evaluate(() => {
     const gl = window.raylab.stage.renderer.getContext();
     const debug = gl.getExtension('WEBGL_debug_renderer_info');

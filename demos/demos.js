@@ -1,7 +1,8 @@
 /**
  * The one list of demos: the gallery's cards, the build's pages and dist/demos.json, and the
  * screenshot tests all read it. Order is gallery order. Each slug has demos/<slug>/ with
- * index.html, main.js and scene.glsl. `capture` adds query parameters to the screenshot
+ * main.js and scene.glsl; its page is made from one shell (src/site/demoPages.js), with no
+ * index.html in the folder. `capture` adds query parameters to the screenshot
  * (and thumbnail) capture, such as the samples per pixel of an accumulating scene.
  * A demo with `shadertoy: true` is a Shadertoy program instead: demos/<slug>/shader.json
  * (its JSON export) in place of scene.glsl, run by <raylab-scene>.
@@ -96,8 +97,8 @@ export const demos = [
 export const sceneDemos = demos.filter((d) => !d.shadertoy);
 
 /**
- * Pages under demos/ that are not demos (no scene of their own): the build includes them,
- * the gallery links them from its header.
+ * Pages under demos/ that are not demos (no scene of their own), each its own
+ * demos/<slug>/index.html: the build includes them, the gallery links them from its header.
  */
 export const pages = [{ slug: 'embed', title: 'Embed a scene' }];
 

@@ -4,7 +4,7 @@
 // `npm run thumbnails`). Run it on purpose, look at every image it writes, then commit.
 // `npm run screenshots -- csg walker` remakes only those demos; `-- embed` only the Embed
 // page's golden (test/browser/goldens/embed.png; it has no thumbnail); `-- shadertoy` only
-// the Shadertoy fixtures' goldens (shadertoy-<name>.png, from test/fixtures/shadertoy/).
+// the Shadertoy fixtures' goldens (shadertoy-<name>.png, from fixtures/shadertoy/).
 import fs from 'node:fs';
 import path from 'node:path';
 import { demoPath, demos } from '../../demos/demos.js';
@@ -12,7 +12,7 @@ import { capturePage, launchBrowser, lumaSpread } from '../testing/capture.js';
 import { captureQuery, GOLDEN_DIR } from '../harness/goldens.js';
 import { captureEmbedPage } from '../harness/embed.js';
 import { captureShadertoy, readShadertoy } from '../testing/shadertoy.js';
-import { shadertoyFixtures } from '../../test/fixtures/shadertoy/fixtures.js';
+import { shadertoyFixtures } from '../../fixtures/shadertoy/fixtures.js';
 import { ROOT, serveBuiltSite } from '../harness/site.js';
 
 const only = process.argv.slice(2);
@@ -53,8 +53,8 @@ try {
     }
   }
   for (const fixture of shadertoy ? shadertoyFixtures : []) {
-    const file = path.join(ROOT, 'test/fixtures/shadertoy', `${fixture.name}.json`);
-    const shot = await captureShadertoy(browser, `${site.url}test/fixtures/element/`, {
+    const file = path.join(ROOT, 'fixtures/shadertoy', `${fixture.name}.json`);
+    const shot = await captureShadertoy(browser, `${site.url}fixtures/element/`, {
       ...fixture,
       ...readShadertoy(file, fixture.media), // media as data URLs
     });

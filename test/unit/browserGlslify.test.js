@@ -40,7 +40,7 @@ describe('the in-page glslify', () => {
 
   it('matches it on the fixtures too: a tree with an npm package and unsigned literals, a malformed pragma, a missing chunk', async () => {
     const { bundle } = createBundler(library);
-    const fixtures = fs.readdirSync(path.join(ROOT, 'test/fixtures/glsl')).filter((f) => f.endsWith('.glsl'));
+    const fixtures = fs.readdirSync(path.join(ROOT, 'fixtures/glsl')).filter((f) => f.endsWith('.glsl'));
     expect(fixtures.length).toBeGreaterThanOrEqual(3);
     const outcome = async (run) => {
       try {
@@ -54,7 +54,7 @@ describe('the in-page glslify', () => {
       }
     };
     for (const name of fixtures) {
-      const entry = `test/fixtures/glsl/${name}`;
+      const entry = `fixtures/glsl/${name}`;
       const page = await outcome(() => bundle(entry, read(entry)));
       const node = await outcome(async () => bundleGlsl(path.join(ROOT, entry), { root: ROOT }));
       expect(page, name).toEqual(node);

@@ -4,14 +4,14 @@ import { bundleGlsl } from '../../src/glsl/bundle.js';
 import { bundleFiles, parseShaderLog } from '../../src/runtime/shaderErrors.js';
 
 const ROOT = path.resolve(import.meta.dirname, '../..');
-const fixture = (name) => path.join(ROOT, 'test/fixtures/glsl', name);
+const fixture = (name) => path.join(ROOT, 'fixtures/glsl', name);
 const rel = (files) => files.map((f) => path.relative(ROOT, f));
 
 describe('bundleGlsl', () => {
   it('bundles a chunk tree, local and from npm, and lists every file in it', () => {
     const { code, files } = bundleGlsl(fixture('nested.glsl'), { root: ROOT });
     expect(rel(files)).toEqual([
-      'test/fixtures/glsl/nested.glsl',
+      'fixtures/glsl/nested.glsl',
       'shaders/csg/opSmoothUnion.glsl',
       'shaders/csg/sminQuadratic.glsl',
       'node_modules/glsl-noise/simplex/3d.glsl',
@@ -57,7 +57,7 @@ describe('bundleGlsl', () => {
 
   it('names the file and line of a require that cannot be resolved', () => {
     expect(() => bundleGlsl(fixture('missing.glsl'), { root: ROOT })).toThrow(
-      /test\/fixtures\/glsl\/missing\.glsl:3: cannot find '\.\/no-such-chunk\.glsl'/,
+      /fixtures\/glsl\/missing\.glsl:3: cannot find '\.\/no-such-chunk\.glsl'/,
     );
   });
 
@@ -69,7 +69,7 @@ describe('bundleGlsl', () => {
       error = e;
     }
     expect(error).toBeDefined();
-    expect(error.file).toBe('test/fixtures/glsl/badPragma.glsl');
+    expect(error.file).toBe('fixtures/glsl/badPragma.glsl');
     expect(error.line).toBe(3);
   });
 });

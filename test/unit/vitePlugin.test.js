@@ -77,7 +77,7 @@ describe('the Vite glslify plugin', () => {
   });
 
   it('reports a missing chunk against the file that requires it, as a Vite error', () => {
-    const file = path.join(ROOT, 'test/fixtures/glsl/missing.glsl');
+    const file = path.join(ROOT, 'fixtures/glsl/missing.glsl');
     expect(() => transformWith(file)).toThrow(/missing\.glsl:3: cannot find/);
   });
 

@@ -1,0 +1,105 @@
+import path from 'node:path';
+import { demoPath, demos } from '../../demos/demos.js';
+
+/** The site script a demo's page runs it with, relative to the site root. */
+const pageScript = ({ shadertoy }) =>
+  shadertoy
+    ? { run: 'runShadertoyDemo', script: 'src/site/shadertoyDemoPage.js' }
+    : { run: 'runDemo', script: 'src/site/demoPage.js' };
+
+/**
+ * The one page shell of every demo: a demo's folder holds no index.html; this makes it.
+ * `base` is the way from the page's folder up to the site root (`../../` for demos/<slug>/).
+ * A Shadertoy demo's page runs it in a <raylab-scene>, any other on a Stage.
+ * @param {{ shadertoy?: boolean }} demo its entry in demos/demos.js
+ * @returns {string} the page's HTML
+ */
+export function demoShell({ shadertoy = false } = {}, { base = '../../' } = {}) {
+  const { run, script } = pageScript({ shadertoy });
+  return `<!doctype html>
+<html lang="en">
+  <head>
+    <meta charset="utf-8" />
+    <meta name="viewport" content="width=device-width, initial-scale=1" />
+    <title>raylab</title>
+    <link rel="icon" href="${base}favicon.svg" />
+    <link rel="stylesheet" href="${base}src/site/site.css" />
+  </head>
+  <body class="demo">
+    <script type="module">
+      import demo from './main.js';
+      import { ${run} } from '${base}${script}';
+      ${run}(demo);
+    </script>
+  </body>
+</html>
+`;
+}
+
+/** @returns {string} the file a demo's generated page stands for, demos/<slug>/index.html under `root` */
+export const demoPageFile = (root, slug) => path.join(root, demoPath(slug), 'index.html');
+
+/**
+ * The Vite plugin that makes each demo's page from demoShell. In a build, the input
+ * demos/<slug>/index.html (listed in vite.config.js) is resolved and loaded here, so Vite's
+ * HTML plugin bundles it as though the file were on disk and writes dist/demos/<slug>/index.html.
+ * In the dev server, /demos/<slug>/ and /demos/<slug>/index.html answer with the page passed
+ * through server.transformIndexHtml (the HMR client, the inline script as a module).
+ * @param {string} root the site's root folder
+ */
+export function demoPages(root) {
+  const byFile = new Map(demos.map((demo) => [path.normalize(demoPageFile(root, demo.slug)), demo]));
+  const byUrl = new Map(
+    demos.flatMap((demo) => [`/${demoPath(demo.slug)}`, `/${demoPath(demo.slug)}index.html`].map((url) => [url, demo])),
+  );
+  // In dev, Vite names a page's inline script "\0/demos/<slug>/index.html?html-proxy&index=0.js", as
+  // for any page not on disk, and would resolve its relative imports from nowhere: they resolve
+  // from the demo's folder here.
+  const inlineScriptOf = (importer) => {
+    const page = importer?.startsWith('\0') ? importer.slice(1).split('?')[0] : null;
+    return page && byUrl.has(page) && /[?&]html-proxy\b/.test(importer) ? page : null;
+  };
+  return {
+    name: 'raylab-demo-pages',
+    enforce: 'pre',
+    config(config) {
+      // The dev server's dependency scan reads the build's HTML inputs from disk and skips
+      // these pages; it scans what their inline script imports instead.
+      if (config.optimizeDeps?.entries) return;
+      const input = config.build?.rolldownOptions?.input ?? config.build?.rollupOptions?.input ?? [];
+      const files = (typeof input === 'string' ? [input] : Object.values(input))
+        .filter((file) => !byFile.has(path.normalize(path.resolve(root, file))))
+        .map((file) => path.relative(root, path.resolve(root, file)));
+      const scripts = demos.flatMap((demo) => [path.join(demoPath(demo.slug), 'main.js'), pageScript(demo).script]);
+      return { optimizeDeps: { entries: [...new Set([...files, ...scripts])] } };
+    },
+    resolveId(id, importer) {
+      if (byFile.has(path.normalize(id))) return path.normalize(id);
+      const page = inlineScriptOf(importer);
+      if (page && id.startsWith('.'))
+        return this.resolve(path.join(root, path.posix.dirname(page), id), undefined, { skipSelf: true });
+      return null;
+    },
+    load(id) {
+      const demo = byFile.get(path.normalize(id));
+      return demo ? demoShell(demo) : null;
+    },
+    configureServer(server) {
+      server.middlewares.use(async (req, res, next) => {
+        if (req.method !== 'GET' && req.method !== 'HEAD') return next();
+        const url = req.url.split('?')[0];
+        const demo = byUrl.get(url);
+        if (!demo) return next();
+        try {
+          const page = `/${demoPath(demo.slug)}index.html`;
+          const html = await server.transformIndexHtml(page, demoShell(demo), req.originalUrl);
+          res.setHeader('Content-Type', 'text/html; charset=utf-8');
+          res.setHeader('Cache-Control', 'no-cache');
+          res.end(req.method === 'HEAD' ? undefined : html);
+        } catch (error) {
+          next(error);
+        }
+      });
+    },
+  };
+}
