@@ -1,21 +1,16 @@
-import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
+import { describe, expect, inject, it } from 'vitest';
 import { demoPath } from '../../demos/demos.js';
-import { capturePage, launchBrowser } from '../../src/testing/capture.js';
+import { capturePage } from '../../src/testing/capture.js';
+import { useBrowser } from '../helpers/useBrowser.js';
 
 const siteUrl = inject('siteUrl');
-let browser;
-beforeAll(async () => {
-  browser = await launchBrowser();
-});
-afterAll(async () => {
-  await browser?.close();
-});
+const browser = useBrowser();
 
 const url = (query) => `${siteUrl}${demoPath('pathtrace')}?size=96x54&${query}`;
 
 describe('progressive accumulation (the path tracer page)', () => {
   it('?spp=N resolves ready after exactly N samples, and then stops drawing', async () => {
-    const shot = await capturePage(browser, url('spp=6'), { keepOpen: true });
+    const shot = await capturePage(browser(), url('spp=6'), { keepOpen: true });
     expect(shot.problems).toEqual([]);
     expect(shot.ready.samples).toBe(6);
     await new Promise((r) => setTimeout(r, 800));
@@ -30,7 +25,7 @@ describe('progressive accumulation (the path tracer page)', () => {
     ['spp=-5', 1],
     ['spp=99999999', 65536],
   ])('?%s is clamped to %i with a warning', async (query, clamped) => {
-    const page = await browser.newPage();
+    const page = await browser().newPage();
     const warnings = [];
     page.on('console', (m) => m.type() === 'warn' && warnings.push(m.text()));
     await page.goto(url(query), { waitUntil: 'load' });
@@ -43,7 +38,7 @@ describe('progressive accumulation (the path tracer page)', () => {
   });
 
   it('restarts the accumulation after a lost context is restored, without an error', async () => {
-    const shot = await capturePage(browser, url('spp=3'), { keepOpen: true });
+    const shot = await capturePage(browser(), url('spp=3'), { keepOpen: true });
     const { page } = shot;
     await page.evaluate(() => {
       window.loseContext = window.raylab.stage.renderer.getContext().getExtension('WEBGL_lose_context');
@@ -69,7 +64,7 @@ describe('progressive accumulation (the path tracer page)', () => {
   });
 
   it('falls back from float32 targets with a warning on the page', async () => {
-    const page = await browser.newPage();
+    const page = await browser().newPage();
     const pageErrors = [];
     page.on('pageerror', (e) => pageErrors.push(e.message));
     await page.evaluateOnNewDocument(() => {
@@ -81,7 +76,7 @@ describe('progressive accumulation (the path tracer page)', () => {
     await page.goto(url('spp=2'), { waitUntil: 'load' });
     const ready = await page.evaluate(() => window.raylab.ready.then((r) => JSON.parse(JSON.stringify(r))));
     const state = await page.evaluate(() => ({
-      precision: window.raylab.stage.accumulator.precision,
+      precision: window.raylab.stage.sampling().precision,
       warning: document.querySelector('.precision-warning')?.textContent,
     }));
     await page.close();

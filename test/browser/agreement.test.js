@@ -1,5 +1,5 @@
-import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { launchBrowser } from '../../src/testing/capture.js';
+import { beforeAll, describe, expect, it } from 'vitest';
+import { useBrowser } from '../helpers/useBrowser.js';
 import { runKernel } from '../helpers/readback.js';
 
 // One sphere, one camera, two renderers: the analytic ray-sphere test (shaders/trace/) and
@@ -27,14 +27,10 @@ vec4 kernel(vec4 a, vec4 b, int index) {
   return vec4(t.x > 0.0 ? 1.0 : 0.0, hit.z > 0.5 ? 1.0 : 0.0, t.x, hit.x);
 }`;
 
-let browser;
+const browser = useBrowser();
 let page;
 beforeAll(async () => {
-  browser = await launchBrowser();
-  page = await browser.newPage();
-});
-afterAll(async () => {
-  await browser?.close();
+  page = await browser().newPage();
 });
 
 describe('ray tracing and raymarching agree', () => {

@@ -1,16 +1,10 @@
-import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
+import { describe, expect, inject, it } from 'vitest';
 import { demoPath, demos } from '../../demos/demos.js';
-import { capturePage, launchBrowser } from '../../src/testing/capture.js';
+import { capturePage } from '../../src/testing/capture.js';
+import { useBrowser } from '../helpers/useBrowser.js';
 
 const siteUrl = inject('siteUrl');
-let browser;
-
-beforeAll(async () => {
-  browser = await launchBrowser();
-});
-afterAll(async () => {
-  await browser?.close();
-});
+const browser = useBrowser();
 
 describe('the built site', () => {
   it('writes demos.json from the one demo list', async () => {
@@ -23,7 +17,7 @@ describe('the built site', () => {
   });
 
   it('shows a gallery card per demo, each linking to a page that exists', async () => {
-    const page = await browser.newPage();
+    const page = await browser().newPage();
     const problems = [];
     page.on('console', (m) => m.type() === 'error' && problems.push(m.text()));
     page.on('requestfailed', (r) => problems.push(`failed: ${r.url()}`));
@@ -47,21 +41,21 @@ describe('the built site', () => {
 
 describe('the capture contract on bad input', () => {
   it('reports a broken chunk by file and line, shows it as text, and still resolves ready', async () => {
-    const shot = await capturePage(browser, `${siteUrl}test/fixtures/broken-shader/?t=1&size=160x90`, {
+    const shot = await capturePage(browser(), `${siteUrl}fixtures/broken-shader/?t=1&size=160x90`, {
       keepOpen: true,
     });
     const overlay = await shot.page.$eval('.error-overlay', (el) => ({ hidden: el.hidden, text: el.textContent }));
     await shot.page.close();
     expect(shot.problems).toEqual([]);
     expect(shot.ready.errors.length).toBeGreaterThan(0);
-    expect(shot.ready.errors[0]).toMatchObject({ file: 'test/fixtures/broken-shader/brokenChunk.glsl', line: 5 });
+    expect(shot.ready.errors[0]).toMatchObject({ file: 'fixtures/broken-shader/brokenChunk.glsl', line: 5 });
     expect(shot.ready.errors[0].context.find((c) => c.mark).text).toContain('return d - vec2(1.0);');
     expect(overlay.hidden).toBe(false);
     expect(overlay.text).toContain('brokenChunk.glsl:5');
   });
 
   it('warns about malformed query values and falls back to the defaults', async () => {
-    const shot = await capturePage(browser, `${siteUrl}${demoPath('sphere')}?t=abc&size=0x0&mouse=9,9&frame=-2`);
+    const shot = await capturePage(browser(), `${siteUrl}${demoPath('sphere')}?t=abc&size=0x0&mouse=9,9&frame=-2`);
     expect(shot.problems).toEqual([]);
     expect(shot.ready.errors).toEqual([]);
     for (const name of ['t', 'size', 'mouse', 'frame']) {
@@ -75,7 +69,7 @@ describe('the capture contract on bad input', () => {
   });
 
   it('shows a message instead of the canvas when WebGL 2 is missing, without an exception', async () => {
-    const page = await browser.newPage();
+    const page = await browser().newPage();
     const pageErrors = [];
     page.on('pageerror', (e) => pageErrors.push(e.message));
     await page.evaluateOnNewDocument(() => {
@@ -110,7 +104,7 @@ describe('a scene draws only what it requires', () => {
   };
 
   it('a scene that does not read time draws once, refines to 16 samples a pixel, rests, and starts over on input it reads', async () => {
-    const shot = await capturePage(browser, `${siteUrl}${demoPath('csg')}?size=160x90`, { keepOpen: true });
+    const shot = await capturePage(browser(), `${siteUrl}${demoPath('csg')}?size=160x90`, { keepOpen: true });
     const { page } = shot;
     // The first frame, then 15 jittered samples: one a frame, or more where they fit the budget.
     const refined = await framesAfter(page, 1000);
@@ -125,20 +119,20 @@ describe('a scene draws only what it requires', () => {
     await page.close();
 
     // The bare-bones sphere reads neither time nor mouse: a drag changes nothing, so no frame.
-    const sphere = await capturePage(browser, `${siteUrl}${demoPath('sphere')}?size=160x90`, { keepOpen: true });
+    const sphere = await capturePage(browser(), `${siteUrl}${demoPath('sphere')}?size=160x90`, { keepOpen: true });
     const rested = await framesAfter(sphere.page, 700);
     await drag(sphere.page);
     expect(await framesAfter(sphere.page, 300)).toBe(rested);
     await sphere.page.close();
 
     // ?refine=0: one frame, then rest.
-    const plain = await capturePage(browser, `${siteUrl}${demoPath('csg')}?size=160x90&refine=0`, { keepOpen: true });
+    const plain = await capturePage(browser(), `${siteUrl}${demoPath('csg')}?size=160x90&refine=0`, { keepOpen: true });
     expect(await framesAfter(plain.page, 600)).toBe(1);
     await plain.page.close();
   });
 
   it('a refined scene drafts at 0.35 of each side while dragged, and is drawn whole on release', async () => {
-    const shot = await capturePage(browser, `${siteUrl}${demoPath('csg')}?size=160x90`, { keepOpen: true });
+    const shot = await capturePage(browser(), `${siteUrl}${demoPath('csg')}?size=160x90`, { keepOpen: true });
     const { page } = shot;
     const size = () => page.evaluate(() => [window.raylab.stage.canvas.width, window.raylab.stage.samples]);
     await page.mouse.move(80, 45);
@@ -156,7 +150,7 @@ describe('a scene draws only what it requires', () => {
 
   it('?spp=N refines a still scene to N samples a pixel: the canvas is the export of N samples', async () => {
     const url = `${siteUrl}${demoPath('primitives')}?t=1&size=160x90&mouse=0.6,0.5&spp=8`;
-    const shot = await capturePage(browser, url, { keepOpen: true });
+    const shot = await capturePage(browser(), url, { keepOpen: true });
     expect(shot.ready).toMatchObject({ samples: 8, errors: [] });
     const exported = await shot.page.evaluate(async () => {
       const exporter = await window.raylab.exporter();
@@ -173,7 +167,7 @@ describe('a scene draws only what it requires', () => {
       for (let c = 0; c < 3; c++) worst = Math.max(worst, Math.abs(exported[i + c] - shot.png.data[i + c]));
     expect(worst).toBeLessThanOrEqual(1);
     // And it is not the one-sample image: edges are antialiased.
-    const single = await capturePage(browser, url.replace('&spp=8', ''));
+    const single = await capturePage(browser(), url.replace('&spp=8', ''));
     let changed = 0;
     for (let i = 0; i < single.png.data.length; i++) if (single.png.data[i] !== shot.png.data[i]) changed++;
     expect(changed).toBeGreaterThan(200);
@@ -181,13 +175,13 @@ describe('a scene draws only what it requires', () => {
 
   it('draws several samples a frame where they fit the frame budget, to the same pixels as one a frame', async () => {
     const url = `${siteUrl}${demoPath('csg')}?t=1&size=32x18&mouse=0.6,0.5&spp=48`;
-    const batched = await capturePage(browser, url, { keepOpen: true });
+    const batched = await capturePage(browser(), url, { keepOpen: true });
     expect(batched.ready).toMatchObject({ samples: 48, errors: [] });
     const frames = await batched.page.evaluate(() => window.raylab.stage.framesDrawn);
     // Again with one sample a frame, from a change: the same samples, summed in the same order.
     const single = await batched.page.evaluate(async () => {
       const { stage } = window.raylab;
-      stage.refiner.maxPerFrame = 1;
+      stage.setSampling({ maxPerFrame: 1 });
       const before = stage.framesDrawn;
       stage.invalidate();
       while (stage.framesDrawn === before || stage.converging) await stage.nextFrame();
@@ -209,10 +203,10 @@ describe('a scene draws only what it requires', () => {
   });
 
   it('a scene that reads time keeps drawing while on screen, and a frozen clock stops it', async () => {
-    const live = await capturePage(browser, `${siteUrl}${demoPath('blend')}?size=64x36`, { keepOpen: true });
+    const live = await capturePage(browser(), `${siteUrl}${demoPath('blend')}?size=64x36`, { keepOpen: true });
     expect(await framesAfter(live.page, 1500)).toBeGreaterThan(3);
     await live.page.close();
-    const frozen = await capturePage(browser, `${siteUrl}${demoPath('blend')}?size=64x36&t=2`, { keepOpen: true });
+    const frozen = await capturePage(browser(), `${siteUrl}${demoPath('blend')}?size=64x36&t=2`, { keepOpen: true });
     expect(await framesAfter(frozen.page, 1000)).toBe(1);
     await frozen.page.close();
   });

@@ -3,8 +3,9 @@ import path from 'node:path';
 import crypto from 'node:crypto';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { createServer } from 'vite';
-import { launchBrowser } from '../../src/testing/capture.js';
+import { useBrowser } from '../helpers/useBrowser.js';
 import { ROOT } from '../../src/harness/site.js';
+import { demoShell } from '../../src/site/demoPages.js';
 
 // A throwaway page under test/.tmp/ (git-ignored), so the test edits no file of the repo.
 const dir = path.join(ROOT, 'test/.tmp', `hot-${process.pid}`);
@@ -17,8 +18,8 @@ vec3 tint(vec2 uv) {
 #pragma glslify: export(tint)
 `;
 
+const browser = useBrowser();
 let server;
-let browser;
 let url;
 
 beforeAll(async () => {
@@ -32,17 +33,15 @@ beforeAll(async () => {
     path.join(dir, 'main.js'),
     `import fragmentShader from './scene.glsl';\nexport default { name: 'hot', fragmentShader };\n`,
   );
-  const shell = fs.readFileSync(path.join(ROOT, 'demos/sphere/index.html'), 'utf8').replaceAll('../../', '../../../');
+  const shell = demoShell({}, { base: '../../../' });
   fs.writeFileSync(path.join(dir, 'index.html'), shell);
   server = await createServer({ root: ROOT, logLevel: 'silent', server: { host: '127.0.0.1', port: 0 } });
   await server.listen();
   // refine=0: the pixels compared before and after are one sample each, not a refinement under way.
   url = `http://127.0.0.1:${server.httpServer.address().port}/${path.relative(ROOT, dir)}/?size=160x90&refine=0`;
-  browser = await launchBrowser();
 });
 
 afterAll(async () => {
-  await browser?.close();
   await server?.close();
   fs.rmSync(dir, { recursive: true, force: true });
 });
@@ -58,7 +57,7 @@ const until = async (check, ms = 10_000) => {
 
 describe('the dev server', () => {
   it('swaps a shader when a required chunk is saved, keeps the page, and maps errors to the chunk', async () => {
-    const page = await browser.newPage();
+    const page = await browser().newPage();
     const pageErrors = [];
     page.on('pageerror', (e) => pageErrors.push(e.message));
     await page.goto(url, { waitUntil: 'load' });

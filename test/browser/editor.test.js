@@ -1,11 +1,12 @@
 import fs from 'node:fs';
 import path from 'node:path';
-import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
+import { describe, expect, inject, it } from 'vitest';
 import { demoPath, sceneDemos } from '../../demos/demos.js';
 import { bundleGlsl } from '../../src/glsl/bundle.js';
 import { createBundler } from '../../src/glsl/pageBundle.js';
 import { encodeShareHash } from '../../src/editor/share.js';
-import { capturePage, launchBrowser } from '../../src/testing/capture.js';
+import { capturePage } from '../../src/testing/capture.js';
+import { useBrowser } from '../helpers/useBrowser.js';
 import { ROOT } from '../../src/harness/site.js';
 
 // The in-page editor (src/editor/) on the sphere demo, which draws once per change: every
@@ -16,17 +17,11 @@ const QUERY = '?t=1&size=320x180&edit=1';
 const original = fs.readFileSync(path.join(ROOT, SCENE), 'utf8');
 const MARKUP = '<img src=x onerror="window.pwned=1">';
 
-let browser;
-beforeAll(async () => {
-  browser = await launchBrowser();
-});
-afterAll(async () => {
-  await browser?.close();
-});
+const browser = useBrowser();
 
 /** Opens a page with the editor and waits for it (and, through the capture contract, its frame). */
 async function openEditor(url) {
-  const shot = await capturePage(browser, url, { keepOpen: true });
+  const shot = await capturePage(browser(), url, { keepOpen: true });
   await shot.page.waitForFunction(() => window.raylab.editor, { timeout: 20_000 });
   return shot;
 }
@@ -80,7 +75,7 @@ describe('the in-page editor', () => {
   let shareUrl;
 
   it('loads CodeMirror only when opened, and bundles every demo in the page exactly as the build does', async () => {
-    const plain = await capturePage(browser, `${siteUrl}${demoPath('sphere')}?t=1&size=320x180`, { keepOpen: true });
+    const plain = await capturePage(browser(), `${siteUrl}${demoPath('sphere')}?t=1&size=320x180`, { keepOpen: true });
     const scripts = await plain.page.evaluate(() => performance.getEntriesByType('resource').map((e) => e.name));
     expect(scripts.some((name) => /ShaderEditor/.test(name))).toBe(false);
     expect(await plain.page.evaluate(() => window.raylab.editor)).toBeUndefined();
@@ -185,7 +180,7 @@ describe('the in-page editor', () => {
 
   it('a share link opened in a fresh page reproduces the edited frame', async () => {
     expect(shareUrl, 'the typing test made a link').toBeTruthy();
-    const context = await browser.createBrowserContext();
+    const context = await browser().createBrowserContext();
     try {
       const shot = await capturePage(context, shareUrl, { keepOpen: true });
       expect(shot.problems).toEqual([]);

@@ -1,7 +1,7 @@
 import { describe, expect, inject, it } from 'vitest';
-import { useBrowser } from '../../src/harness/useBrowser.js';
+import { useBrowser } from '../helpers/useBrowser.js';
 
-// <raylab-scene> on the fixture page test/fixtures/element/ (the element from source, as a
+// <raylab-scene> on the fixture page fixtures/element/ (the element from source, as a
 // bundler user gets it); the built module is exercised by embed.test.js and package.test.js.
 const siteUrl = inject('siteUrl');
 const browser = useBrowser();
@@ -74,7 +74,7 @@ async function openFixture({ width = 1024, height = 768, before = null, media = 
   if (media) await page.emulateMediaFeatures(media);
   await page.evaluateOnNewDocument(instrument);
   if (before) await page.evaluateOnNewDocument(before);
-  await page.goto(`${siteUrl}test/fixtures/element/${query}`, { waitUntil: 'load' });
+  await page.goto(`${siteUrl}fixtures/element/${query}`, { waitUntil: 'load' });
   await page.waitForFunction(() => window.raylabElement);
   return { page, log };
 }
@@ -339,7 +339,7 @@ void main() {
       const s = document.querySelector('raylab-scene');
       return { dpr: s.dpr, steps: s.stage.pass.defines.RAYMARCH_STEPS, frozen: s.stage.clock.frozen, time: s.time };
     });
-    const { raymarchQuality } = await import('../../demos/raymarchQuality.js');
+    const { raymarchQuality } = await import('../../shaders/raymarch/quality.js');
     expect(state).toEqual({ dpr: 2, steps: String(raymarchQuality.presets.balanced.steps), frozen: false, time: null });
     const said = log.warnings.join('\n');
     expect(said).toMatch(/quality="banana"/);

@@ -1,6 +1,6 @@
 import { describe, expect, inject, it } from 'vitest';
 import { lumaSpread } from '../../src/testing/capture.js';
-import { useBrowser } from '../../src/harness/useBrowser.js';
+import { useBrowser } from '../helpers/useBrowser.js';
 import { compareWithGolden } from '../../src/harness/goldens.js';
 import { captureEmbedPage } from '../../src/harness/embed.js';
 

@@ -11,7 +11,7 @@ import fs from 'node:fs';
 import zlib from 'node:zlib';
 import fc from 'fast-check';
 import { afterAll, describe, expect, inject, it } from 'vitest';
-import { useBrowser } from '../../src/harness/useBrowser.js';
+import { useBrowser } from '../helpers/useBrowser.js';
 import { countGlObjects } from '../helpers/glObjects.js';
 
 const siteUrl = inject('siteUrl');
@@ -656,7 +656,7 @@ let elementPage = null; // { page, log, baseline }: one page for every element c
 /** The fixture page, warmed up: the first scenes make what the shared context keeps (its copy program, say). */
 async function openElementPage() {
   const { page, log } = await openPage({ width: 640, height: 400 });
-  await page.goto(`${siteUrl}test/fixtures/element/`, { waitUntil: 'load' });
+  await page.goto(`${siteUrl}fixtures/element/`, { waitUntil: 'load' });
   await page.waitForFunction(() => window.raylabElement);
   await page.evaluate(
     (spec, ms) => window.__fuzz.runCase(spec, ms),

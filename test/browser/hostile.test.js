@@ -4,7 +4,7 @@ import zlib from 'node:zlib';
 import { describe, expect, inject, it } from 'vitest';
 import { demoPath } from '../../demos/demos.js';
 import { encodeShareHash } from '../../src/editor/share.js';
-import { useBrowser } from '../../src/harness/useBrowser.js';
+import { useBrowser } from '../helpers/useBrowser.js';
 import { countGlObjects } from '../helpers/glObjects.js';
 import { ROOT } from '../../src/harness/site.js';
 
@@ -51,7 +51,7 @@ async function openDemo(slug, query, { hash = '', before = null } = {}) {
 /** The element fixture page (the element from source), ready for markup. */
 async function openElements(before = null) {
   const { page, log } = await newPage(before);
-  await page.goto(`${siteUrl}test/fixtures/element/`, { waitUntil: 'load' });
+  await page.goto(`${siteUrl}fixtures/element/`, { waitUntil: 'load' });
   await page.waitForFunction(() => window.raylabElement);
   return { page, log };
 }

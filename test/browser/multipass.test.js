@@ -1,5 +1,5 @@
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
-import { useBrowser } from '../../src/harness/useBrowser.js';
+import { useBrowser } from '../helpers/useBrowser.js';
 
 // Shadertoy programs with buffers in <raylab-scene>, on the element fixture page. Every
 // shader here is our own, written the way published ones are (a buffer reading itself, a
@@ -13,7 +13,7 @@ beforeAll(async () => {
   page = await browser().newPage();
   page.on('console', (m) => (m.type() === 'warn' || m.type() === 'warning') && warnings.push(m.text()));
   await page.setViewport({ width: 800, height: 600, deviceScaleFactor: 1 });
-  await page.goto(`${siteUrl}test/fixtures/element/`, { waitUntil: 'load' });
+  await page.goto(`${siteUrl}fixtures/element/`, { waitUntil: 'load' });
   await page.waitForFunction(() => window.raylabElement);
 });
 

@@ -1,5 +1,5 @@
-import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { launchBrowser } from '../../src/testing/capture.js';
+import { beforeAll, describe, expect, it } from 'vitest';
+import { useBrowser } from '../helpers/useBrowser.js';
 import { mulberry32 } from '../helpers/random.js';
 import { f32, pack, runChecked, sci } from '../helpers/numerics.js';
 import * as sdf from '../helpers/sdf64.js';
@@ -21,14 +21,10 @@ const unit = (random) => {
 };
 const cube = (random, h) => [between(random, -h, h), between(random, -h, h), between(random, -h, h)];
 
-let browser;
+const browser = useBrowser();
 let page;
 beforeAll(async () => {
-  browser = await launchBrowser();
-  page = await browser.newPage();
-});
-afterAll(async () => {
-  await browser?.close();
+  page = await browser().newPage();
 });
 
 /** Evaluates `vec4 f4(vec3 p)` (declared in `glsl`) at every point. */

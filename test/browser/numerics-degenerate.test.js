@@ -1,7 +1,7 @@
 import fs from 'node:fs';
 import path from 'node:path';
-import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { launchBrowser } from '../../src/testing/capture.js';
+import { beforeAll, describe, expect, it } from 'vitest';
+import { useBrowser } from '../helpers/useBrowser.js';
 import { ROOT } from '../../src/harness/site.js';
 import { mulberry32 } from '../helpers/random.js';
 import { allFinite, f32, pack, runChecked, sci, unitVector } from '../helpers/numerics.js';
@@ -11,14 +11,10 @@ import * as sdf from '../helpers/sdf64.js';
 // of 0 or 180 degrees, a 1 x 1 canvas, the mouse outside the canvas. Nothing may give NaN
 // or Inf; where there is a right answer (a zero-size box is a point), it must be given.
 
-let browser;
+const browser = useBrowser();
 let page;
 beforeAll(async () => {
-  browser = await launchBrowser();
-  page = await browser.newPage();
-});
-afterAll(async () => {
-  await browser?.close();
+  page = await browser().newPage();
 });
 
 describe('zero-size shapes', () => {

@@ -1,5 +1,5 @@
-import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { launchBrowser } from '../../src/testing/capture.js';
+import { beforeAll, describe, expect, it } from 'vitest';
+import { useBrowser } from '../helpers/useBrowser.js';
 import { mulberry32 } from '../helpers/random.js';
 import { chiSquareUniform, f32, pack, runChecked, sci } from '../helpers/numerics.js';
 import * as noise from '../helpers/noise64.js';
@@ -15,14 +15,10 @@ const OFFSETS = [0, 1e3, 1e5, 1e6];
 const SIDE = 256;
 const LATTICE = SIDE * SIDE;
 
-let browser;
+const browser = useBrowser();
 let page;
 beforeAll(async () => {
-  browser = await launchBrowser();
-  page = await browser.newPage();
-});
-afterAll(async () => {
-  await browser?.close();
+  page = await browser().newPage();
 });
 
 /**

@@ -1,5 +1,5 @@
-import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { launchBrowser } from '../../src/testing/capture.js';
+import { beforeAll, describe, expect, it } from 'vitest';
+import { useBrowser } from '../helpers/useBrowser.js';
 import { mulberry32 } from '../helpers/random.js';
 import { allFinite, f32, pack, runChecked, sci, unitVector } from '../helpers/numerics.js';
 
@@ -7,14 +7,10 @@ import { allFinite, f32, pack, runChecked, sci, unitVector } from '../helpers/nu
 // configured through their documented defines) far from the origin, on tiny and huge shapes
 // and on grazing rays (test/NUMERICS.md), against float64 analytic intersections.
 
-let browser;
+const browser = useBrowser();
 let page;
 beforeAll(async () => {
-  browser = await launchBrowser();
-  page = await browser.newPage();
-});
-afterAll(async () => {
-  await browser?.close();
+  page = await browser().newPage();
 });
 
 const sub = (a, b) => [a[0] - b[0], a[1] - b[1], a[2] - b[2]];

@@ -1,5 +1,5 @@
-import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { launchBrowser } from '../../src/testing/capture.js';
+import { beforeAll, describe, expect, it } from 'vitest';
+import { useBrowser } from '../helpers/useBrowser.js';
 import { mulberry32 } from '../helpers/random.js';
 import { f32, pack, runChecked, sci } from '../helpers/numerics.js';
 import * as sdf from '../helpers/sdf64.js';
@@ -191,14 +191,10 @@ async function measure(prim, seed, s, count) {
   return { worstRatio, worstRelative, worstNearZero, worstPerMagnitude, worstCase };
 }
 
-let browser;
+const browser = useBrowser();
 let page;
 beforeAll(async () => {
-  browser = await launchBrowser();
-  page = await browser.newPage();
-});
-afterAll(async () => {
-  await browser?.close();
+  page = await browser().newPage();
 });
 
 describe('exact primitives against float64 geometry', () => {

@@ -1,5 +1,5 @@
-import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { launchBrowser } from '../../src/testing/capture.js';
+import { beforeAll, describe, expect, it } from 'vitest';
+import { useBrowser } from '../helpers/useBrowser.js';
 import { mulberry32 } from '../helpers/random.js';
 import { f32, pack, runChecked, sci, ulp32 } from '../helpers/numerics.js';
 import * as smin from '../helpers/smin64.js';
@@ -15,14 +15,10 @@ const VARIANTS = ['sminQuadratic', 'sminCubic', 'sminExponential', 'sminCircular
 const COMPACT = ['sminQuadratic', 'sminCubic', 'sminCircular'];
 const between = (random, lo, hi) => lo + (hi - lo) * random();
 
-let browser;
+const browser = useBrowser();
 let page;
 beforeAll(async () => {
-  browser = await launchBrowser();
-  page = await browser.newPage();
-});
-afterAll(async () => {
-  await browser?.close();
+  page = await browser().newPage();
 });
 
 /**

@@ -1,6 +1,6 @@
-import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { beforeAll, describe, expect, it } from 'vitest';
 import { shaderTime, TIME_PERIOD } from '../../src/runtime/Clock.js';
-import { launchBrowser } from '../../src/testing/capture.js';
+import { useBrowser } from '../helpers/useBrowser.js';
 import { runKernel } from '../helpers/readback.js';
 
 // The Time property: the frame-to-frame step of sin(omega * time) at 60 Hz, computed on the
@@ -15,14 +15,10 @@ const KERNEL = `vec4 kernel(vec4 a, vec4 b, int index) {
   return vec4(sin(omega * a.y) - sin(omega * a.x), 0.0, 0.0, 0.0);
 }`;
 
-let browser;
+const browser = useBrowser();
 let page;
 beforeAll(async () => {
-  browser = await launchBrowser();
-  page = await browser.newPage();
-});
-afterAll(async () => {
-  await browser?.close();
+  page = await browser().newPage();
 });
 
 const steps = async (toShader) => {

@@ -1,5 +1,5 @@
-import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { launchBrowser } from '../../src/testing/capture.js';
+import { beforeAll, describe, expect, it } from 'vitest';
+import { useBrowser } from '../helpers/useBrowser.js';
 import { mulberry32 } from '../helpers/random.js';
 import { f32, pack, runChecked, sci, unitVector } from '../helpers/numerics.js';
 
@@ -8,14 +8,10 @@ import { f32, pack, runChecked, sci, unitVector } from '../helpers/numerics.js';
 // at least 99.9% of rays at r / |oc| down to 1e-4; the textbook b^2 - 4ac form is shown
 // failing on the same rays.
 
-let browser;
+const browser = useBrowser();
 let page;
 beforeAll(async () => {
-  browser = await launchBrowser();
-  page = await browser.newPage();
-});
-afterAll(async () => {
-  await browser?.close();
+  page = await browser().newPage();
 });
 
 const sub = (a, b) => [a[0] - b[0], a[1] - b[1], a[2] - b[2]];

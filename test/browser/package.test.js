@@ -5,7 +5,7 @@ import { createRequire } from 'node:module';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { build, preview } from 'vite';
 import { elementBuild } from '../../vite.config.js';
-import { launchBrowser } from '../../src/testing/capture.js';
+import { useBrowser } from '../helpers/useBrowser.js';
 import { ROOT } from '../../src/harness/site.js';
 
 // raylab as a user of the package gets it: `npm pack` of the package (its `files` and
@@ -15,8 +15,8 @@ const require = createRequire(import.meta.url);
 const tmp = path.join(ROOT, `test/.tmp/package-${process.pid}`);
 const pkgDir = path.join(tmp, 'pkg');
 const appDir = path.join(tmp, 'app');
+const browser = useBrowser();
 let tarball;
-let browser;
 
 beforeAll(async () => {
   fs.rmSync(tmp, { recursive: true, force: true });
@@ -44,10 +44,8 @@ beforeAll(async () => {
   );
   fs.mkdirSync(installed, { recursive: true });
   execFileSync('tar', ['-xzf', tarball, '-C', installed, '--strip-components=1']);
-  browser = await launchBrowser();
 }, 120_000);
 afterAll(async () => {
-  await browser?.close();
   fs.rmSync(tmp, { recursive: true, force: true });
 });
 
@@ -65,8 +63,13 @@ describe('the package', () => {
       'LICENSE',
     ])
       expect(files).toContain(`package/${file}`);
-    const outside = files.filter((f) =>
-      /^package\/(src\/(element|runtime|site|editor|harness|tools)|test|demos|bench)\//.test(f),
+    // The page bundler's caps and error shape are the runtime's two modules the package ships.
+    const shared = ['package/src/runtime/limits.js', 'package/src/runtime/shaderErrors.js'];
+    for (const file of shared) expect(files).toContain(file);
+    const outside = files.filter(
+      (f) =>
+        /^package\/(src\/(element|runtime|site|editor|harness|tools)|test|demos|bench|fixtures)\//.test(f) &&
+        !shared.includes(f),
     );
     expect(outside).toEqual([]);
     const pkg = JSON.parse(fs.readFileSync(path.join(ROOT, 'package.json'), 'utf8'));
@@ -147,7 +150,7 @@ describe('the package', () => {
       preview: { host: '127.0.0.1', port: 0 },
     });
     try {
-      const page = await browser.newPage();
+      const page = await browser().newPage();
       const problems = [];
       page.on('console', (m) => m.type() === 'error' && problems.push(m.text()));
       page.on('pageerror', (e) => problems.push(e.message));

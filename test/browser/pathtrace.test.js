@@ -1,5 +1,5 @@
-import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { launchBrowser } from '../../src/testing/capture.js';
+import { beforeAll, describe, expect, it } from 'vitest';
+import { useBrowser } from '../helpers/useBrowser.js';
 import { runKernel } from '../helpers/readback.js';
 
 // The integrator chunk (shaders/path/pathTrace.glsl) on analytic scenes whose answer is
@@ -123,14 +123,10 @@ void camera(vec2 uv, out vec3 ro, out vec3 rd) {
   rd = normalize(vec3(uv * 0.5, -1.0) + vec3(0.0, -0.1, 0.0));
 }`);
 
-let browser;
+const browser = useBrowser();
 let page;
 beforeAll(async () => {
-  browser = await launchBrowser();
-  page = await browser.newPage();
-});
-afterAll(async () => {
-  await browser?.close();
+  page = await browser().newPage();
 });
 
 const render = async (glsl, { size, samples, offset = 0, defines = {} }) => {

@@ -1,21 +1,16 @@
-import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
+import { describe, expect, inject, it } from 'vitest';
 import { demoPath } from '../../demos/demos.js';
-import { capturePage, launchBrowser } from '../../src/testing/capture.js';
+import { capturePage } from '../../src/testing/capture.js';
+import { useBrowser } from '../helpers/useBrowser.js';
 
 const siteUrl = inject('siteUrl');
-let browser;
-beforeAll(async () => {
-  browser = await launchBrowser();
-});
-afterAll(async () => {
-  await browser?.close();
-});
+const browser = useBrowser();
 
 const csg = (query) => `${siteUrl}${demoPath('csg')}?t=1&size=160x90&mouse=0.6,0.5&${query}`;
 
 describe('quality presets, knobs and views', () => {
   it('?quality=NAME picks a preset; raw knobs override it; the defines say so', async () => {
-    const shot = await capturePage(browser, csg('quality=draft&steps=20&omega=1.5'), { keepOpen: true });
+    const shot = await capturePage(browser(), csg('quality=draft&steps=20&omega=1.5'), { keepOpen: true });
     const defines = await shot.page.evaluate(() => window.raylab.stage.pass.defines);
     await shot.page.close();
     expect(shot.problems).toEqual([]);
@@ -29,7 +24,7 @@ describe('quality presets, knobs and views', () => {
   });
 
   it('warns about an unknown preset or a malformed knob and keeps the defaults', async () => {
-    const shot = await capturePage(browser, csg('quality=banana&steps=abc&omega=9'), { keepOpen: true });
+    const shot = await capturePage(browser(), csg('quality=banana&steps=abc&omega=9'), { keepOpen: true });
     const state = await shot.page.evaluate(() => ({
       preset: window.raylab.quality.preset,
       defines: window.raylab.stage.pass.defines,
@@ -45,8 +40,8 @@ describe('quality presets, knobs and views', () => {
   });
 
   it('?view=steps draws the heat map with its legend; live uniforms render the same image', async () => {
-    const normal = await capturePage(browser, csg(''));
-    const steps = await capturePage(browser, csg('view=steps'));
+    const normal = await capturePage(browser(), csg(''));
+    const steps = await capturePage(browser(), csg('view=steps'));
     expect(steps.problems).toEqual([]);
     expect(Buffer.compare(normal.png.data, steps.png.data)).not.toBe(0);
     // The legend: the bottom rows run from the ramp's dark blue on the left to red on the right.
@@ -56,7 +51,7 @@ describe('quality presets, knobs and views', () => {
     expect(left[2]).toBeGreaterThan(left[0]);
     expect(right[0]).toBeGreaterThan(right[2]);
 
-    const live = await capturePage(browser, csg(''), { keepOpen: true });
+    const live = await capturePage(browser(), csg(''), { keepOpen: true });
     const errors = await live.page.evaluate(() => window.raylab.setQuality({ live: true }).length);
     const defines = await live.page.evaluate(() => window.raylab.stage.pass.defines);
     const image = await live.page.evaluate(async () => {
@@ -76,7 +71,7 @@ describe('quality presets, knobs and views', () => {
   });
 
   it('stats(), the render scale, and the panel only outside captures', async () => {
-    const shot = await capturePage(browser, csg('scale=0.5'), { keepOpen: true });
+    const shot = await capturePage(browser(), csg('scale=0.5'), { keepOpen: true });
     // A timer query's answer comes a little after its frame.
     await new Promise((r) => setTimeout(r, 300));
     const stats = await shot.page.evaluate(() => window.raylab.stats());
@@ -86,7 +81,7 @@ describe('quality presets, knobs and views', () => {
     expect(typeof stats.msPerFrame).toBe('number');
     expect(panels).toBe(0);
 
-    const page = await browser.newPage();
+    const page = await browser().newPage();
     await page.goto(`${siteUrl}${demoPath('csg')}`, { waitUntil: 'load' });
     await page.evaluate(() => window.raylab.ready);
     const titles = await page.$$eval('.lil-gui .lil-title', (list) => list.map((el) => el.textContent));
@@ -103,7 +98,7 @@ describe('quality presets, knobs and views', () => {
   });
   it("a still scene's refined samples are drawn one preset up: balanced refined is high refined", async () => {
     const refinedAt = async (query) => {
-      const shot = await capturePage(browser, csg(query), { keepOpen: true });
+      const shot = await capturePage(browser(), csg(query), { keepOpen: true });
       const steps = await shot.page.evaluate(() => window.raylab.stage.refinedDefines?.RAYMARCH_STEPS ?? null);
       await shot.page.close();
       expect(shot.problems).toEqual([]);
@@ -120,15 +115,15 @@ describe('quality presets, knobs and views', () => {
     for (let i = 0; i < moved.png.length; i++) if (moved.png[i] !== balanced.png[i]) differ++;
     expect(differ).toBeGreaterThan(0);
     // One sample is the frame as drawn, at the preset asked for.
-    const single = await capturePage(browser, csg('spp=1'));
-    const drawn = await capturePage(browser, csg('refine=0'));
+    const single = await capturePage(browser(), csg('spp=1'));
+    const drawn = await capturePage(browser(), csg('refine=0'));
     expect(Buffer.compare(Buffer.from(single.png.data), Buffer.from(drawn.png.data))).toBe(0);
   });
   it('exports more than one sample one preset up only where the scene refines; a preset up that fails refines as drawn', async () => {
     // The export of 2 with and without the stage's refinedDefines: the same where the scene
     // does not refine (blend reads time), different where it does (csg).
     const exportsAgree = async (slug) => {
-      const page = await browser.newPage();
+      const page = await browser().newPage();
       await page.goto(`${siteUrl}${demoPath(slug)}?t=1&size=96x54&mouse=0.6,0.5`, { waitUntil: 'load' });
       const same = await page.evaluate(async () => {
         const { stage } = window.raylab;
@@ -136,7 +131,7 @@ describe('quality presets, knobs and views', () => {
         const exporter = await window.raylab.exporter();
         const pixels = async () => new Uint8Array(await (await exporter.snapshot(stage, { spp: 2 })).arrayBuffer());
         const up = await pixels();
-        stage.refinedDefines = null;
+        stage.setRefinedDefines(null);
         const drawn = await pixels();
         return up.length === drawn.length && up.every((v, i) => v === drawn[i]);
       });
@@ -146,14 +141,14 @@ describe('quality presets, knobs and views', () => {
     expect(await exportsAgree('blend')).toBe(true);
     expect(await exportsAgree('csg')).toBe(false);
 
-    const shot = await capturePage(browser, csg('refine=1'), { keepOpen: true });
+    const shot = await capturePage(browser(), csg('refine=1'), { keepOpen: true });
     const result = await shot.page.evaluate(async () => {
       const { stage } = window.raylab;
-      stage.refinedDefines = { ...stage.refinedDefines, RAYMARCH_STEPS: 'not a number (' };
-      stage.refiner.target = 4;
+      stage.setRefinedDefines({ ...stage.refinedDefines, RAYMARCH_STEPS: 'not a number (' });
+      stage.setTargetSamples(4);
       stage.invalidate();
       while (stage.converging) await stage.nextFrame();
-      return { samples: stage.samples, steppedUp: stage.refiner.steppedUp };
+      return { samples: stage.samples, steppedUp: stage.sampling().steppedUp };
     });
     await shot.page.close();
     expect(result).toEqual({ samples: 4, steppedUp: false });

@@ -1,5 +1,5 @@
-import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { launchBrowser } from '../../src/testing/capture.js';
+import { beforeAll, describe, expect, it } from 'vitest';
+import { useBrowser } from '../helpers/useBrowser.js';
 import { runKernel } from '../helpers/readback.js';
 import { mulberry32 } from '../helpers/random.js';
 
@@ -54,14 +54,10 @@ function reference(ox, oy, dx, dy) {
   return best;
 }
 
-let browser;
+const browser = useBrowser();
 let page;
 beforeAll(async () => {
-  browser = await launchBrowser();
-  page = await browser.newPage();
-});
-afterAll(async () => {
-  await browser?.close();
+  page = await browser().newPage();
 });
 
 describe('raycastGrid (DDA) against a float64 slab reference', () => {

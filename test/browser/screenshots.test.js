@@ -1,25 +1,19 @@
-import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
+import { describe, expect, inject, it } from 'vitest';
 import { PNG } from 'pngjs';
 import { demoPath, demos } from '../../demos/demos.js';
-import { capturePage, launchBrowser, lumaSpread, screenshotScene } from '../../src/testing/capture.js';
+import { capturePage, lumaSpread, screenshotScene } from '../../src/testing/capture.js';
+import { useBrowser } from '../helpers/useBrowser.js';
 import { captureQuery, compareWithGolden } from '../../src/harness/goldens.js';
 
 const siteUrl = inject('siteUrl');
-let browser;
-
-beforeAll(async () => {
-  browser = await launchBrowser();
-});
-afterAll(async () => {
-  await browser?.close();
-});
+const browser = useBrowser();
 
 describe('every demo through the capture contract', () => {
   for (const demo of demos) {
     const { slug } = demo;
     it(`${slug} matches its golden, is not flat, logs no error and is repeatable`, async () => {
       const url = `${siteUrl}${demoPath(slug)}${captureQuery(demo)}`;
-      const first = await capturePage(browser, url, { keepOpen: true });
+      const first = await capturePage(browser(), url, { keepOpen: true });
       expect(first.problems).toEqual([]);
       expect(first.ready.errors).toEqual([]);
       expect(first.ready).toMatchObject({ time: 1, width: 320, height: 180 });

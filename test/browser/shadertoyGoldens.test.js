@@ -1,17 +1,17 @@
 import path from 'node:path';
 import { describe, expect, inject, it } from 'vitest';
 import { lumaSpread } from '../../src/testing/capture.js';
-import { useBrowser } from '../../src/harness/useBrowser.js';
+import { useBrowser } from '../helpers/useBrowser.js';
 import { compareWithGolden } from '../../src/harness/goldens.js';
 import { captureShadertoy, readShadertoy } from '../../src/testing/shadertoy.js';
-import { shadertoyFixtures } from '../fixtures/shadertoy/fixtures.js';
+import { shadertoyFixtures } from '../../fixtures/shadertoy/fixtures.js';
 
-// Our own Shadertoy exports (test/fixtures/shadertoy/) in <raylab-scene>, each against a golden.
+// Our own Shadertoy exports (fixtures/shadertoy/) in <raylab-scene>, each against a golden.
 const siteUrl = inject('siteUrl');
 const browser = useBrowser();
-const DIR = path.resolve(import.meta.dirname, '../fixtures/shadertoy');
+const DIR = path.resolve(import.meta.dirname, '../../fixtures/shadertoy');
 const capture = (fixture, overrides = {}) =>
-  captureShadertoy(browser(), `${siteUrl}test/fixtures/element/`, {
+  captureShadertoy(browser(), `${siteUrl}fixtures/element/`, {
     ...fixture,
     ...readShadertoy(path.join(DIR, `${fixture.name}.json`), fixture.media), // media as data URLs
     ...overrides,
@@ -39,7 +39,7 @@ describe('Shadertoy exports of our own', () => {
 
   it('<raylab-scene demo="reaction"> runs the gallery\'s Shadertoy demo from its export', async () => {
     const page = await browser().newPage();
-    await page.goto(`${siteUrl}test/fixtures/element/`, { waitUntil: 'load' });
+    await page.goto(`${siteUrl}fixtures/element/`, { waitUntil: 'load' });
     await page.waitForFunction(() => window.raylabElement);
     const ready = await page.evaluate(async () => {
       document.body.insertAdjacentHTML(
