@@ -11,12 +11,8 @@ const base = { preset: 'reference', values: { steps: 1024, omega: 1 } };
 // claim held by 0.5 steps and failed once 0.0015 was added).
 function epsilons(quick) {
   return {
-    fixed: quick
-      ? [0.01, 0.001, 0.0001]
-      : [0.03, 0.01, 0.003, 0.002, 0.0015, 0.0012, 0.001, 0.0007, 0.0005, 0.0003, 0.0001, 0.00003],
-    relative: quick
-      ? [0.001, 0.0003, 0.0001]
-      : [0.002, 0.001, 0.0005, 0.0003, 0.0002, 0.00015, 0.00012, 0.0001, 0.00007, 0.00005],
+    fixed: quick ? [0.001] : [0.03, 0.01, 0.003, 0.002, 0.0015, 0.0012, 0.001, 0.0007, 0.0005, 0.0003, 0.0001, 0.00003],
+    relative: quick ? [0.0003] : [0.002, 0.001, 0.0005, 0.0003, 0.0002, 0.00015, 0.00012, 0.0001, 0.00007, 0.00005],
   };
 }
 
@@ -43,15 +39,23 @@ async function epsilonRows(bench, page, reference) {
 
 // Over-relaxation where rays march long: plain against fixed and automatic omega, same hit
 // test, the step budget high enough that neither runs out. Masks left out of the rows.
+// [omega, automatic]; a quick run: plain, one fixed and the automatic one.
+const RELAX = [
+  [1, 0],
+  [1.2, 0],
+  [1.4, 0],
+  [1.6, 0],
+  [1.9, 1],
+];
+const QUICK_RELAX = [
+  [1, 0],
+  [1.4, 0],
+  [1.9, 1],
+];
+
 async function relaxRows(bench, page, reference) {
   const relax = [];
-  for (const [omega, autoomega] of [
-    [1, 0],
-    [1.2, 0],
-    [1.4, 0],
-    [1.6, 0],
-    [1.9, 1],
-  ]) {
+  for (const [omega, autoomega] of bench.quick ? QUICK_RELAX : RELAX) {
     const { result, mask } = await measureSetting(
       page,
       { ...base, values: { ...base.values, eps: 0.0003, releps: 0, omega, autoomega } },

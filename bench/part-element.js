@@ -10,6 +10,8 @@ const MANY = 40;
 const SMALL = 80; // 40 elements of 80² against one of 506²: the same pixels
 const FRAMES = 12;
 const ROUNDS = 5;
+// A quick run: one round of a few frames.
+const QUICK = { frames: 3, rounds: 1 };
 const EMPTY = `uniform vec2 resolution;
 uniform float time;
 void main() { gl_FragColor = vec4(gl_FragCoord.xy / resolution, 0.5 + 0.5 * sin(time), 1.0); }`;
@@ -97,12 +99,13 @@ export async function measureElement(bench) {
       element: { count: MANY, side: SMALL, shader: EMPTY },
     },
   ];
+  const { frames, rounds } = bench.quick ? QUICK : { frames: FRAMES, rounds: ROUNDS };
   const times = Object.fromEntries(pages.map((p) => [p.id, []]));
-  for (let round = 0; round < ROUNDS; round++)
-    for (const spec of pages) times[spec.id].push(await onPage(spec, (page) => page.evaluate(synced, FRAMES)));
+  for (let round = 0; round < rounds; round++)
+    for (const spec of pages) times[spec.id].push(await onPage(spec, (page) => page.evaluate(synced, frames)));
   const median = (a) => [...a].sort((x, y) => x - y)[a.length >> 1];
   return pages.map(({ id, label }) => {
-    const row = { id, label, ms: median(times[id]) };
+    const row = { id, label, ms: median(times[id]), rounds, frames };
     bench.log(`element ${label}: ${row.ms.toFixed(2)} ms a frame`);
     return row;
   });

@@ -1,6 +1,7 @@
 // The bench's `firstframe` part: page load to `ready` (the first frame on the canvas), for
 // every demo at 640×360: performance.now() in the page when window.raylab.ready resolves,
-// which counts from the navigation's start. The median of three loads, the browser warm.
+// which counts from the navigation's start. The median of three loads, the browser warm (a
+// quick run: one load of a raymarched, an accumulating and a multipass demo).
 // Then, on the last load, where the time goes: the shader compiled afresh (its source with a
 // comment added, so that no cache serves it) and a frame drawn, each waited for.
 import { demoPath, demos } from '../demos/demos.js';
@@ -23,18 +24,21 @@ async function compileAndFrame() {
   return { compileMs: performance.now() - started - frameMs, frameMs };
 }
 
+const QUICK_DEMOS = ['csg', 'pathtrace', 'reaction'];
+
 export async function measureFirstFrame(bench) {
   const rows = [];
-  for (const { slug } of demos) {
+  const loads = bench.quick ? 1 : 3;
+  for (const { slug } of bench.quick ? demos.filter((d) => QUICK_DEMOS.includes(d.slug)) : demos) {
     const times = [];
     let parts = null;
-    for (let run = 0; run < 3; run++) {
+    for (let run = 0; run < loads; run++) {
       const page = await bench.browser.newPage();
       await page.setViewport({ width: 1024, height: 768, deviceScaleFactor: 1 });
       // As a visitor opens it: a running clock, no capture parameters but the size.
       await page.goto(`${bench.site.url}${demoPath(slug)}?size=640x360`, { waitUntil: 'load' });
       times.push(await page.evaluate(() => window.raylab.ready.then(() => performance.now())));
-      if (run === 2) parts = await page.evaluate(compileAndFrame);
+      if (run === loads - 1) parts = await page.evaluate(compileAndFrame);
       await page.close();
     }
     rows.push({ id: `firstframe:${slug}`, slug, ms: median(times), ...parts });

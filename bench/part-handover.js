@@ -10,6 +10,8 @@ const MANY = 40;
 const SMALL = 80;
 const FRAMES = 20;
 const ROUNDS = 5;
+// A quick run: one round of a few frames.
+const QUICK = { frames: 4, rounds: 1 };
 const WAYS = [
   ['handover:draw', 'drawn only, not shown'],
   ['handover:each', "each handed over as drawn (the element's way)"],
@@ -120,17 +122,18 @@ async function timeWay(way, count, side, frames) {
 }
 
 export async function measureHandover(bench) {
+  const { frames, rounds } = bench.quick ? QUICK : { frames: FRAMES, rounds: ROUNDS };
   const times = Object.fromEntries(WAYS.map(([id]) => [id, []]));
-  for (let round = 0; round < ROUNDS; round++)
+  for (let round = 0; round < rounds; round++)
     for (const [id] of WAYS) {
       const page = await bench.browser.newPage();
       await page.goto(`${bench.site.url}fixtures/element/`, { waitUntil: 'load' });
-      times[id].push(await page.evaluate(timeWay, id, MANY, SMALL, FRAMES));
+      times[id].push(await page.evaluate(timeWay, id, MANY, SMALL, frames));
       await page.close();
     }
   const median = (a) => [...a].sort((x, y) => x - y)[a.length >> 1];
   return WAYS.map(([id, label]) => {
-    const row = { id, label, ms: median(times[id]) };
+    const row = { id, label, ms: median(times[id]), rounds, frames };
     bench.log(`handover ${label}: ${row.ms.toFixed(2)} ms a frame`);
     return row;
   });

@@ -33,6 +33,9 @@ const VARIANTS = [
   },
   { id: 'mis-spf16-lds', label: 'MIS, 16 a frame, low-discrepancy', values: { mis: 1, clamp: 0, spf: 16, lds: 1 } },
 ];
+// A quick run's: NEE alone and one variant for each knob (MIS with more samples a frame, the
+// clamp, roulette, low discrepancy).
+const QUICK_VARIANTS = ['nee', 'mis-spf4', 'mis-spf16-clamp-5', 'mis-spf16-rr1', 'mis-lds'];
 // The reference: the balanced preset's 8 bounces (so the error is the integrator's noise, and
 // the clamp's bias), MIS, no clamp, many samples, 4 a frame.
 const REFERENCE = { preset: 'balanced', values: { mis: 1, clamp: 0, spf: 4, lds: 0 } };
@@ -65,13 +68,14 @@ export async function measurePathtrace(bench) {
   // A running clock (no ?t): the accumulation goes on as long as it is asked to.
   await page.goto(`${bench.site.url}demos/pathtrace/?size=${SIZE.join('x')}`, { waitUntil: 'load' });
   await page.evaluate(() => window.raylab.ready);
-  const referenceSamples = bench.quick ? 1024 : 8192;
-  const budget = bench.quick ? 64 : 256;
+  const referenceSamples = bench.quick ? 256 : 8192;
+  const budget = bench.quick ? 16 : 256;
+  const variants = bench.quick ? VARIANTS.filter((v) => QUICK_VARIANTS.includes(v.id)) : VARIANTS;
   const reference = await page.evaluate(gather, { ...REFERENCE, count: referenceSamples });
   bench.log(`pathtrace reference: ${reference.samples} samples in ${(reference.ms / 1000).toFixed(1)} s`);
   const old = await page.evaluate(gather, { preset: 'balanced', values: VARIANTS[0].values, count: budget });
   const rows = [];
-  for (const variant of VARIANTS) {
+  for (const variant of variants) {
     const run =
       variant.id === 'nee'
         ? old

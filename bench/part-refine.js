@@ -9,6 +9,10 @@
 const DEMOS = ['primitives', 'csg'];
 const COUNTS = [1, 4, 16, 64];
 const REFERENCE_SAMPLES = 256;
+// Samples from a change with several a frame against one: that many, the median of `runs`.
+const BATCH = { samples: 64, runs: 3 };
+// A quick run: csg, to 4 samples against a 16-sample reference, one batching run of 16.
+const QUICK = { demos: ['csg'], counts: [1, 4], referenceSamples: 16, batch: { samples: 16, runs: 1 } };
 
 // In the page: refines to each count from a fresh change, reading the canvas right after.
 async function refineRun(counts, REFERENCE_SAMPLES) {
@@ -172,50 +176,53 @@ async function refineRun(counts, REFERENCE_SAMPLES) {
   }
 }
 
-// In the page: the time and frames to 64 samples from a change, at most `most` a frame; the
-// median of three.
-async function batchRun(most) {
+// In the page: the time and frames to `samples` samples from a change, at most `most` a
+// frame; the median of `count` runs.
+async function batchRun(most, { samples, runs: count }) {
   const { stage } = window.raylab;
   stage.setSampling({ maxPerFrame: most });
   const runs = [];
-  for (let round = 0; round < 3; round++) {
-    stage.setTargetSamples(64);
+  for (let round = 0; round < count; round++) {
+    stage.setTargetSamples(samples);
     const [before, started] = [stage.framesDrawn, performance.now()];
     stage.invalidate();
     while (stage.framesDrawn === before || stage.converging) await stage.nextFrame();
     runs.push({ ms: performance.now() - started, frames: stage.framesDrawn - before });
   }
-  return runs.sort((a, b) => a.ms - b.ms)[1];
+  return runs.sort((a, b) => a.ms - b.ms)[runs.length >> 1];
 }
 
 /** Several samples a frame against one, on csg at a sixteenth of the bench's pixels. */
-async function measureBatching(bench) {
+async function measureBatching(bench, batch) {
   const [w, h] = bench.size.map((n) => Math.round(n / 4));
   const page = await bench.browser.newPage();
   await page.goto(`${bench.site.url}demos/csg/?size=${w}x${h}&mouse=0.6,0.5`, { waitUntil: 'load' });
   await page.evaluate(() => window.raylab.ready);
-  const out = { size: [w, h], one: null, many: null };
+  const out = { size: [w, h], samples: batch.samples, one: null, many: null };
   for (let round = 0; round < 2; round++) {
-    out.one = await page.evaluate(batchRun, 1);
-    out.many = await page.evaluate(batchRun, 8);
+    out.one = await page.evaluate(batchRun, 1, batch);
+    out.many = await page.evaluate(batchRun, 8, batch);
   }
   await page.close();
   bench.log(
-    `refine batching csg ${w}x${h}: 64 samples in ${out.many.ms.toFixed(0)} ms over ${out.many.frames} frames, one a frame ${out.one.ms.toFixed(0)} ms`,
+    `refine batching csg ${w}x${h}: ${batch.samples} samples in ${out.many.ms.toFixed(0)} ms over ${out.many.frames} frames, one a frame ${out.one.ms.toFixed(0)} ms`,
   );
   return out;
 }
 
 export async function measureRefine(bench) {
+  const { demos, counts, referenceSamples, batch } = bench.quick
+    ? QUICK
+    : { demos: DEMOS, counts: COUNTS, referenceSamples: REFERENCE_SAMPLES, batch: BATCH };
   const out = {};
-  for (const slug of DEMOS) {
+  for (const slug of demos) {
     const page = await bench.browser.newPage();
     await page.setViewport({ width: 1024, height: 768, deviceScaleFactor: 1 });
     await page.goto(`${bench.site.url}demos/${slug}/?size=${bench.size.join('x')}&mouse=0.6,0.5`, {
       waitUntil: 'load',
     });
     await page.evaluate(() => window.raylab.ready);
-    out[slug] = await page.evaluate(refineRun, COUNTS, REFERENCE_SAMPLES);
+    out[slug] = await page.evaluate(refineRun, counts, referenceSamples);
     for (const [i, r] of out[slug].rows.entries()) {
       const d = out[slug].asDrawn[i];
       const as = `RMSE ${r.rmse.toExponential(2)} (as drawn: ${d.ms.toFixed(0)} ms, ${d.rmse.toExponential(2)})`;
@@ -232,6 +239,6 @@ export async function measureRefine(bench) {
     bench.log(`refine ${slug}: a frame dragging ${drag.dragging.toFixed(1)} ms, still ${drag.still.toFixed(1)} ms`);
     await page.close();
   }
-  out.batching = await measureBatching(bench);
+  out.batching = await measureBatching(bench, batch);
   return out;
 }

@@ -26,13 +26,18 @@ const BASELINES = {
 const PRESETS = ['draft', 'balanced', 'high', 'reference'];
 /** The demos with sweeps, bounds and cost rows (the others get presets and baselines). */
 export const SWEEP_DEMOS = ['primitives', 'csg'];
-/** Every demo measured by a full run (a quick run: the sweep demos). */
+/** Every demo measured by a full run. */
 export const ALL_DEMOS = ['primitives', 'csg', 'blend', 'mouse', 'moving', 'walker'];
+/** A quick run's: one sweep demo, so that every kind of row is still measured. */
+export const QUICK_DEMOS = ['csg'];
 
-/** The sweeps' values: a quick run's few, or the full run's. */
+/**
+ * The sweeps' values: a quick run's one of each (and ω 1 besides one more: the findings
+ * compare them), or the full run's.
+ */
 export function sweepValues(quick) {
   return quick
-    ? { steps: [24, 48, 96], omega: [1.0, 1.2, 1.4], autoOmega: [1.9] }
+    ? { steps: [48], eps: [0.001], releps: [0.0015], omega: [1.0, 1.3], autoOmega: [1.9] }
     : {
         steps: [16, 24, 32, 48, 64, 96, 128, 192, 256],
         eps: [0.01, 0.003, 0.001, 0.0003, 0.0001],

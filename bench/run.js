@@ -1,5 +1,6 @@
 #!/usr/bin/env node
-// `npm run bench` (`-- --quick`: a run under 3 minutes): the speed/accuracy benchmark, described in bench/README.md.
+// `npm run bench` (`-- --quick`: a smoke run of every part with the least work each, 1–2
+// minutes, written to REPORT-quick.md): the speed/accuracy benchmark, described in bench/README.md.
 import fs from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
@@ -17,7 +18,7 @@ import { measureFirstFrame } from './part-firstframe.js';
 import { measureRefine } from './part-refine.js';
 import { measureElement } from './part-element.js';
 import { measureHandover } from './part-handover.js';
-import { ALL_DEMOS, SWEEP_DEMOS, sweepValues } from './plan.js';
+import { ALL_DEMOS, QUICK_DEMOS, sweepValues } from './plan.js';
 import { checkResults, writeReport } from './report.js';
 
 const here = path.dirname(fileURLToPath(import.meta.url));
@@ -27,16 +28,16 @@ const listArg = (prefix) =>
 // --only=adaptive,depth reruns just those parts and merges them into the last results.
 const only = listArg('--only=');
 const part = (name) => only.length === 0 || only.includes(name);
-const SIZE = quick ? [240, 135] : [320, 180];
+const SIZE = quick ? [160, 90] : [320, 180];
 // Interleaved timing: every setting of a demo drawn once per round, this many rounds.
-const ROUNDS = quick ? 5 : 12;
+const ROUNDS = quick ? 3 : 12;
 // Draws per setting per round (the fastest counts).
 const DRAWS = 2;
 const started = Date.now();
 const log = (...a) => console.log(`[${((Date.now() - started) / 1000).toFixed(0).padStart(4)} s]`, ...a);
 // --demos=primitives,csg measures only those (with --only=demos, merged into the last results).
 const demoFilter = listArg('--demos=');
-const DEMOS = (quick ? SWEEP_DEMOS : ALL_DEMOS).filter((d) => demoFilter.length === 0 || demoFilter.includes(d));
+const DEMOS = demoFilter.length ? ALL_DEMOS.filter((d) => demoFilter.includes(d)) : quick ? QUICK_DEMOS : ALL_DEMOS;
 
 const resultsFile = path.join(here, quick ? 'results-quick.json' : 'results.json');
 const results =

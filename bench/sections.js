@@ -158,12 +158,13 @@ export function multipassSection(m) {
   return out;
 }
 
-/** Export throughput: frames of WebM out per second at 1280×720, and a still's time. */
+/** Export throughput: frames of WebM out per second at 1280×720 (a quick run: 640×360), and a still's time. */
 export function exportSection(rows) {
+  const { width = 1280, height = 720 } = rows[0];
   return [
     '## Export throughput',
     '',
-    "Recording a demo at 1280×720 (src/export: each frame rendered in 256² tiles at its exact time, then encoded to WebM with WebCodecs, VP9 where the browser has it), at one sample a pixel and at four jittered ones. A still is one frame of the same at that size, PNG-encoded. SwiftShader renders on the CPU, so these are this machine's figures; a GPU is far faster.",
+    `Recording a demo at ${width}×${height} (src/export: each frame rendered in 256² tiles at its exact time, then encoded to WebM with WebCodecs, VP9 where the browser has it), at one sample a pixel and at four jittered ones. A still is one frame of the same at that size, PNG-encoded. SwiftShader renders on the CPU, so these are this machine's figures; a GPU is far faster.`,
     '',
     '| demo | samples / pixel | frames recorded | frames / s of output | a still (ms) | WebM bytes |',
     '| --- | --- | --- | --- | --- | --- |',
@@ -280,11 +281,11 @@ export function refineSection(byDemo, demos = {}) {
     }
   }
   if (batching) {
-    const { size, one, many } = batching;
+    const { size, one, many, samples = 64 } = batching;
     out.push(
       '### Samples a frame',
       '',
-      `On csg at ${size.join('×')} (a sixteenth of the pixels, where a sample takes a fraction of the frame budget), 64 samples from a change take ${fmt(many.ms, 0)} ms over ${many.frames} frames drawing several a frame where they fit 10 ms, against ${fmt(one.ms, 0)} ms over ${one.frames} frames at one a frame: ${fmt(one.ms / many.ms, 1)}× sooner, to the same pixels. At the sizes above a sample takes most of a display frame on this renderer, so refinement draws one a frame there.`,
+      `On csg at ${size.join('×')} (a sixteenth of the pixels, where a sample takes a fraction of the frame budget), ${samples} samples from a change take ${fmt(many.ms, 0)} ms over ${many.frames} frames drawing several a frame where they fit 10 ms, against ${fmt(one.ms, 0)} ms over ${one.frames} frames at one a frame: ${fmt(one.ms / many.ms, 1)}× sooner, to the same pixels. At the sizes above a sample takes most of a display frame on this renderer, so refinement draws one a frame there.`,
       '',
     );
   }
@@ -294,12 +295,14 @@ export function refineSection(byDemo, demos = {}) {
 /** <raylab-scene> against a page that owns its canvas, shown without a copy and by copying. */
 export function elementSection(rows) {
   const ms = Object.fromEntries(rows.map((r) => [r.id, r.ms]));
+  const { rounds = 5, frames = 12 } = rows[0];
   const ratio = (a, b) => fmt(ms[a] / ms[b], 2);
   const verdict = (ok) => (ok ? 'holds' : 'does not hold');
   return [
     '## The element against its own canvas',
     '',
-    "`<raylab-scene>` draws with one WebGL context for every element on the page. Where the browser has WebGL 2 on an OffscreenCanvas, the renderer draws there, its drawing buffer sized to each element's frame and handed to the element's `bitmaprenderer` canvas as it is (`transferToImageBitmap`, no copy); else, or with `sharedOptions.present = 'copy'`, each frame is copied onto the element's 2D canvas (`drawImage`, the way before). The page that owns its canvas is a demo page at the same size: the same Stage, drawing straight to its canvas. A frame is drawn for a change and shown, then waited for (a 1-pixel read of the WebGL context and, copying, of the element's 2D canvas, which makes the copy finish); the browser's compositing is in neither. 512² (the many: 40 elements of 80² against one of 506², the same pixels); the median over 5 rounds of 12 frames, pages alternating.",
+    "`<raylab-scene>` draws with one WebGL context for every element on the page. Where the browser has WebGL 2 on an OffscreenCanvas, the renderer draws there, its drawing buffer sized to each element's frame and handed to the element's `bitmaprenderer` canvas as it is (`transferToImageBitmap`, no copy); else, or with `sharedOptions.present = 'copy'`, each frame is copied onto the element's 2D canvas (`drawImage`, the way before). The page that owns its canvas is a demo page at the same size: the same Stage, drawing straight to its canvas. A frame is drawn for a change and shown, then waited for (a 1-pixel read of the WebGL context and, copying, of the element's 2D canvas, which makes the copy finish); the browser's compositing is in neither. 512² (the many: 40 elements of 80² against one of 506², the same pixels); the median over " +
+      `${rounds} rounds of ${frames} frames, pages alternating.`,
     '',
     '| page | ms a frame |',
     '| --- | --- |',
@@ -314,10 +317,12 @@ export function elementSection(rows) {
 /** Plain WebGL's ways of showing 40 small frames from one context: the browser's cost per frame shown. */
 export function handoverSection(rows) {
   const ms = Object.fromEntries(rows.map((r) => [r.id, r.ms]));
+  const { rounds = 5, frames = 20 } = rows[0];
   return [
     '### Showing many frames from one context, in plain WebGL',
     '',
-    "40 frames of 80² of a one-line shader, each animation frame, waited for (a 1-pixel read): raylab's cost left out, to tell the browser's cost per frame shown from the element's. The median over 5 rounds of 20 frames, ways alternating (bench/part-handover.js).",
+    "40 frames of 80² of a one-line shader, each animation frame, waited for (a 1-pixel read): raylab's cost left out, to tell the browser's cost per frame shown from the element's. The median over " +
+      `${rounds} rounds of ${frames} frames, ways alternating (bench/part-handover.js).`,
     '',
     '| way | ms a frame |',
     '| --- | --- |',

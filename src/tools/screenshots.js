@@ -3,8 +3,9 @@
 // from the current shaders, through the capture contract (the gallery's cards are
 // `npm run thumbnails`). Run it on purpose, look at every image it writes, then commit.
 // `npm run screenshots -- csg walker` remakes only those demos; `-- embed` only the Embed
-// page's golden (test/browser/goldens/embed.png; it has no thumbnail); `-- shadertoy` only
-// the Shadertoy fixtures' goldens (shadertoy-<name>.png, from fixtures/shadertoy/).
+// page's goldens (embed-<n>.png, one per <raylab-scene> in page order, its text left out;
+// no thumbnail); `-- shadertoy` only the Shadertoy fixtures' goldens (shadertoy-<name>.png,
+// from fixtures/shadertoy/).
 import fs from 'node:fs';
 import path from 'node:path';
 import { demoPath, demos } from '../../demos/demos.js';
@@ -44,12 +45,18 @@ try {
   if (embed) {
     const shot = await captureEmbedPage(browser, site.url);
     const problems = [...shot.problems, ...shot.ready.errors.map((e) => e.message)];
-    if (problems.length || lumaSpread(shot.png) < 1) {
-      console.error(`embed: not written (${problems.join('; ') || 'flat frame'})`);
+    if (problems.length) {
+      console.error(`embed: not written (${problems.join('; ')})`);
       failed = true;
-    } else {
-      fs.writeFileSync(path.join(GOLDEN_DIR, 'embed.png'), shot.buffer);
-      console.log('embed: written');
+    }
+    for (const { name, png, buffer } of problems.length ? [] : shot.scenes) {
+      if (lumaSpread(png) < 1) {
+        console.error(`${name}: not written (flat frame)`);
+        failed = true;
+        continue;
+      }
+      fs.writeFileSync(path.join(GOLDEN_DIR, `${name}.png`), buffer);
+      console.log(`${name}: written`);
     }
   }
   for (const fixture of shadertoy ? shadertoyFixtures : []) {
