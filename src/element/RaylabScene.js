@@ -66,7 +66,8 @@ export class RaylabScene extends Base {
   }
 
   set shadertoy(value) {
-    if (typeof value === 'string' && !value.trimStart().startsWith('{')) {
+    // JSON text (an object or an array of them) is an export; any other string, a URL.
+    if (typeof value === 'string' && !/^\s*[[{]/.test(value)) {
       this.shadertoyExport = null; // the URL replaces an export given before
       this.setAttribute('shadertoy', value);
     } else {
@@ -201,7 +202,10 @@ export class RaylabScene extends Base {
       this.fail([errorWithoutPlace(error.message)]);
       return;
     }
-    if (token !== this.loadToken || !this.connected) return;
+    if (token !== this.loadToken || !this.connected) {
+      scene.inputs?.dispose(); // a newer load, or removal, won: its videos stop
+      return;
+    }
     this.mount(scene, token);
   }
 
@@ -209,6 +213,7 @@ export class RaylabScene extends Base {
     const context = sharedContext();
     this.scene = scene;
     if (!context.renderer) {
+      scene.inputs?.dispose();
       showStatus(this.status, NO_WEBGL2, 'notice');
       this.settle(NO_FRAME, [errorWithoutPlace(`WebGL2 unavailable: ${context.error?.message ?? 'no context'}`)]);
       return;
@@ -225,8 +230,10 @@ export class RaylabScene extends Base {
     this.motionQuery = globalThis.matchMedia?.('(prefers-reduced-motion: reduce)') ?? null;
     this.motionQuery?.addEventListener('change', this.onMotionChange);
     this.stage.onDraw((info) => {
-      // spp="N": an accumulating scene is ready once N samples per pixel are in.
-      const waiting = this.awaitSamples !== null && this.stage.converging && info.samples < this.awaitSamples;
+      // spp="N": an accumulating scene is ready once N samples per pixel are in, or when
+      // its draw halted (no sample comes until something changes): then with the error.
+      const waiting =
+        this.awaitSamples !== null && this.stage.converging && info.samples < this.awaitSamples && !this.stage.halted;
       if (!this.readySettled && !waiting) this.settle(info, this.errors);
     });
     this.applyCapture();

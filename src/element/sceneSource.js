@@ -10,7 +10,9 @@ import { looksLikeShadertoy, wrapSource } from './shadertoy.js';
 import { markupPasses, parseShadertoyJson } from './shadertoyPasses.js';
 import { imageSource } from './shadertoyProgram.js';
 import { loadInputs } from './shadertoyMedia.js';
+import { LEAST_3D_SIDE } from './shadertoyVolume.js';
 import { parseMode } from './attributes.js';
+import { sharedContext } from './SharedContext.js';
 
 // A source that declares its own output (`out vec4 fragColor;`); [ \t]* keeps the scan linear.
 const OWN_OUTPUT = /^[ \t]*(layout[ \t]*\([^)\n]*\)\s*)?out\s+((highp|mediump|lowp)\s+)?vec4\s+\w+\s*;/m;
@@ -75,22 +77,34 @@ async function shadertoyProgram(element) {
   return markupPasses(scripts.map((s) => ({ pass: s.dataset.pass, code: s.textContent, dataset: { ...s.dataset } })));
 }
 
-/** The scene a program mounts as: its Image pass for the Stage, its inputs loaded first. */
+/** The shared context's largest 3D texture side, which a volume channel must fit (WebGL 2's least where it cannot say). */
+function maxSide3D() {
+  const gl = sharedContext().renderer?.getContext();
+  const side = gl?.getParameter(gl.MAX_3D_TEXTURE_SIZE);
+  return side > 0 ? side : LEAST_3D_SIDE;
+}
+
+/** The scene a program mounts as: its Image pass for the Stage, its inputs loaded first (let go if it cannot mount). */
 async function programScene(element, program) {
   const warn = (message) => console.warn(`raylab-scene: ${message}`);
   for (const warning of program.warnings) warn(warning);
-  const inputs = await loadInputs(program, { media: element.media ?? {}, base: element.getAttribute('media'), warn });
-  const fragmentShader = imageSource(program);
-  return {
-    name: program.name,
-    fragmentShader,
-    uniforms: {},
-    quality: null,
-    shadertoy: true,
-    glslVersion: null,
-    program,
-    inputs,
-  };
+  const where = { media: element.media ?? {}, base: element.getAttribute('media'), warn, maxSide3D: maxSide3D() };
+  const inputs = await loadInputs(program, where);
+  try {
+    return {
+      name: program.name,
+      fragmentShader: imageSource(program),
+      uniforms: {},
+      quality: null,
+      shadertoy: true,
+      glslVersion: null,
+      program,
+      inputs,
+    };
+  } catch (error) {
+    inputs.dispose();
+    throw error;
+  }
 }
 
 const overCap = (name, size, cap = MAX_SCENE_SOURCE_CHARS) =>

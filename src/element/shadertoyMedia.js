@@ -1,14 +1,15 @@
+import { MAX_MEDIA_LOAD_MS } from '../runtime/limits.js';
 import { channelKind } from './channels/index.js';
 import { Keyboard } from './channels/keyboard.js';
-import { applySampler, checker } from './channels/shared.js';
+import { applySampler, checker, quote } from './channels/shared.js';
 import { VideoClock } from './shadertoyVideo.js';
 
 /**
  * A Shadertoy program's channel inputs: textures by URL (a `media` base URL or `el.media`
  * entries resolve Shadertoy's own `/media/...` paths), stand-ins for Shadertoy's noise
- * textures, the keyboard, and a visible placeholder (with a warning naming the channel and
- * the path) for anything missing or not supported. Never silent black. How each kind is
- * loaded, bound and stood in for is its entry in channels/index.js.
+ * textures, the keyboard, and a visible placeholder (with a warning naming the channel, the
+ * path and why) for anything missing, refused, too slow or not supported. Never silent
+ * black. How each kind is loaded, bound and stood in for is its entry in channels/index.js.
  */
 
 const inputKey = (channel) => `${channel.kind} ${channel.path}`;
@@ -26,45 +27,86 @@ function bindCopy(loaded, sampler, { own }) {
   return { texture: copy, size: [width, height, depth] };
 }
 
-// A load that fails is null (the placeholder). A video's or volume's path that is no URL
-// throws before a promise exists and fails the program, as it did before the registry.
+/**
+ * `start(signal)`'s promise, or a rejection once MAX_MEDIA_LOAD_MS have passed (and `signal`
+ * aborts, so that the load stops). A throw before any promise exists is a rejection too.
+ */
+function withDeadline(start) {
+  const abort = new AbortController();
+  const seconds = MAX_MEDIA_LOAD_MS / 1000;
+  return new Promise((resolve, reject) => {
+    const timer = setTimeout(() => {
+      abort.abort(new Error(`no answer in ${seconds} s`));
+      reject(abort.signal.reason);
+    }, MAX_MEDIA_LOAD_MS);
+    Promise.resolve()
+      .then(() => start(abort.signal))
+      .then(resolve, reject)
+      .finally(() => clearTimeout(timer));
+  });
+}
+
+/** `{ value }` once loaded, or `{ error }`: a failed load is the placeholder, with the reason in its warning. */
 function load({ kind, path }, where) {
-  const loading = channelKind(kind).load(path, where);
-  return loading.catch(() => null);
+  return withDeadline((signal) => channelKind(kind).load(path, { ...where, signal })).then(
+    (value) => ({ value }),
+    (error) => ({ error }),
+  );
 }
 
 /**
  * Loads every texture the program's passes read (before the first frame, so `ready` shows
- * them) and hands each channel its texture (a video's with its clock, `time`).
+ * them; none takes longer than MAX_MEDIA_LOAD_MS) and hands each channel its texture (a
+ * video's with its clock, `time`). `maxSide3D` is the context's MAX_3D_TEXTURE_SIZE.
+ * `dispose()` lets go of everything, bound or not: the program's textures and the videos it
+ * made, a load that lands later included.
  * @returns {Promise<{ texture(channel, name): { texture, size, time? }, keyboard: Keyboard, videos: VideoClock, dispose(): void }>}
  */
-export async function loadInputs(program, { media, base, warn }) {
-  const where = { media, base };
+export async function loadInputs(program, { media, base, warn, maxSide3D }) {
+  const where = { media, base, maxSide3D };
   const loaded = new Map();
   const keyboard = new Keyboard();
   const videos = new VideoClock();
   const textures = [keyboard.texture];
   const own = (texture) => (textures.push(texture), texture); // disposed with the program
   const context = { keyboard, videos, own };
-  await Promise.all(wantedInputs(program).map(async (c) => loaded.set(inputKey(c), await load(c, where))));
+  let disposed = false;
+  const release = (channel, { value }) => value && channelKind(channel.kind).dispose?.(value);
+  const dispose = () => {
+    if (disposed) return;
+    disposed = true;
+    textures.forEach((t) => t.dispose());
+    videos.dispose();
+    for (const [channel, result] of loaded.values()) release(channel, result);
+  };
+  try {
+    await Promise.all(
+      wantedInputs(program).map(async (c) => {
+        const result = await load(c, where);
+        if (disposed) release(c, result);
+        else loaded.set(inputKey(c), [c, result]);
+      }),
+    );
+  } catch (error) {
+    dispose();
+    throw error;
+  }
   const texture = (channel, name) => {
     const kind = channelKind(channel.kind);
     if (kind?.live) return kind.live(context);
-    const image = loaded.get(inputKey(channel));
-    if (!image) return missing(channel, kind, name, warn, own);
-    return (kind.bind ?? bindCopy)(image, channel.sampler, context);
-  };
-  const dispose = () => {
-    textures.forEach((t) => t.dispose());
-    videos.dispose();
+    const [, { value, error } = {}] = loaded.get(inputKey(channel)) ?? [];
+    if (!value) return missing(channel, kind, name, warn, own, error);
+    return (kind.bind ?? bindCopy)(value, channel.sampler, context);
   };
   return { texture, keyboard, videos, dispose };
 }
 
-/** A placeholder of the sampler type the channel declares, and a warning naming channel and path. */
-function missing(channel, kind, name, warn, own) {
-  const why = kind?.load ? 'could not be loaded' : `(${channel.kind}) is not supported`;
-  warn(`${name}: ${channel.path ?? channel.kind} ${why}; showing a placeholder`);
+/** A placeholder of the sampler type the channel declares, and a warning naming channel, path and reason. */
+function missing(channel, kind, name, warn, own, error) {
+  const why = kind?.load
+    ? `could not be loaded (${error?.message ?? 'no file'})`
+    : `(${channel.kind}) is not supported`;
+  warn(`${name}: ${channel.path ? quote(channel.path) : channel.kind} ${why}; showing a placeholder`);
   const texture = own((kind?.placeholder ?? checker)());
   texture.needsUpdate = true;
   return { texture, size: [8, 8, 1] };

@@ -1,6 +1,13 @@
 // Shadertoy programs from JSON (API or site export) or <script data-pass> markup, normalized to plain data.
 // Id tables, sampler rules and pass order follow the site's effect.js.
-import { MAX_SHADERTOY_BUFFERS, MAX_SHADERTOY_CODE_CHARS, MAX_SHADERTOY_JSON_CHARS } from '../runtime/limits.js';
+import {
+  MAX_SHADERTOY_BUFFERS,
+  MAX_SHADERTOY_CODE_CHARS,
+  MAX_SHADERTOY_DEPTH,
+  MAX_SHADERTOY_JSON_CHARS,
+  MAX_SHADERTOY_PASSES,
+  MAX_SHADERTOY_WARNINGS,
+} from '../runtime/limits.js';
 import { channelKind, jsonKind, LIVE_KINDS, URL_KINDS } from './channels/index.js';
 
 export class ShadertoyFormatError extends Error {
@@ -23,6 +30,51 @@ const WRAPS = ['clamp', 'repeat'];
 const fail = (message) => {
   throw new ShadertoyFormatError(message);
 };
+
+/** A value of the export as a message shows it: a string cut short, an object named, never walked. */
+function clip(value) {
+  if (typeof value === 'string') return value.length > 60 ? `${value.slice(0, 60)}…` : value;
+  if (value && typeof value === 'object') return Array.isArray(value) ? 'an array' : 'an object';
+  return String(value);
+}
+
+/** The warnings of one program: the first MAX_SHADERTOY_WARNINGS, then one line that counts the rest. */
+function warningList() {
+  const kept = [];
+  let more = 0;
+  return {
+    push: (message) => (kept.length < MAX_SHADERTOY_WARNINGS ? kept.push(message) : (more += 1)),
+    list: () => (more ? [...kept, `…and ${more} more warnings`] : kept),
+  };
+}
+
+/**
+ * Refuses an export nested deeper than MAX_SHADERTOY_DEPTH or, counting as its JSON would
+ * (escapes aside), longer than `cap` characters: the caps on JSON text, for an object given
+ * as it is (`el.shadertoy = object`, the CLI's .json). A loop, not a recursion, and it stops
+ * at the cap, so a deep, huge or cyclic object costs at most `cap` steps.
+ */
+function checkShape(value, cap) {
+  let chars = 0;
+  const stack = [[value, 0]];
+  while (stack.length > 0) {
+    const [item, depth] = stack.pop();
+    if (typeof item === 'string') chars += item.length + 2;
+    else if (['number', 'boolean', 'bigint'].includes(typeof item)) chars += String(item).length;
+    else if (item === null) chars += 4;
+    else if (typeof item === 'object') {
+      if (depth >= MAX_SHADERTOY_DEPTH) fail(`The shader nests deeper than ${MAX_SHADERTOY_DEPTH} levels`);
+      chars += 2;
+      const keys = Array.isArray(item) ? null : Object.keys(item);
+      const count = keys ? keys.length : item.length;
+      for (let i = 0; i < count && chars <= cap; i++) {
+        chars += keys ? keys[i].length + 4 : 1;
+        stack.push([keys ? item[keys[i]] : item[i], depth + 1]);
+      }
+    }
+    if (chars > cap) fail(`The shader is over ${cap} characters as JSON`);
+  }
+}
 
 /** A channel of a kind in the registry: one the element makes (the keyboard) has no path, and a fixed sampler wins. */
 function kindChannel(name, path, sampler) {
@@ -111,7 +163,8 @@ function unwrap(value, warnings) {
     } catch (error) {
       fail(`Not valid JSON: ${error.message}`);
     }
-  }
+    checkShape(value, Infinity); // its length is checked: its depth is left
+  } else checkShape(value, MAX_SHADERTOY_JSON_CHARS);
   if (Array.isArray(value)) {
     if (value.length === 0) fail('The JSON array holds no shader');
     if (value.length > 1) warnings.push(`The JSON holds ${value.length} shaders: only the first is used`);
@@ -121,6 +174,8 @@ function unwrap(value, warnings) {
   if (value.Error !== undefined) fail(String(value.Error));
   const shader = value.Shader ?? value;
   if (!Array.isArray(shader?.renderpass)) fail('The shader has no renderpass array');
+  if (shader.renderpass.length > MAX_SHADERTOY_PASSES)
+    fail(`The shader has ${shader.renderpass.length} passes; at most ${MAX_SHADERTOY_PASSES} are allowed`);
   return shader;
 }
 
@@ -151,7 +206,7 @@ function jsonChannel(input, label, ctx) {
   }
   if (kind === 'cubemap' && ctx.cubeOutputs.has(id)) return cubeChannel(label, sampler, ctx);
   if (kind) return kindChannel(kind, path, sampler);
-  ctx.warnings.push(`${label} from an input of unknown type "${raw}": black`);
+  ctx.warnings.push(`${label} from an input of unknown type "${clip(raw)}": black`);
   return { kind: 'unknown', buffer: null, path, sampler };
 }
 
@@ -160,7 +215,8 @@ function jsonChannels(pass, label, ctx) {
   for (const input of Array.isArray(pass.inputs) ? pass.inputs : []) {
     const index = input?.channel;
     if (!Number.isInteger(index) || index < 0 || index > 3) {
-      ctx.warnings.push(`${label} has an input on channel ${JSON.stringify(index)}, outside 0..3: ignored`);
+      const shown = typeof index === 'string' ? JSON.stringify(clip(index)) : clip(index);
+      ctx.warnings.push(`${label} has an input on channel ${shown}, outside 0..3: ignored`);
       continue;
     }
     channels[index] = jsonChannel(input, `${label} reads channel ${index}`, ctx);
@@ -170,7 +226,7 @@ function jsonChannels(pass, label, ctx) {
 
 /** A Shadertoy JSON (API `{ Shader }`, the shader object, a bare `{ renderpass }`, or an array of them) → program. */
 export function parseShadertoyJson(value) {
-  const warnings = [];
+  const warnings = warningList();
   const shader = unwrap(value, warnings);
   const name = typeof shader.info?.name === 'string' && shader.info.name ? shader.info.name : 'shadertoy';
   const ctx = { warnings, outputs: new Map(), cubeOutputs: new Set([CUBE_A_ID]), letters: null };
@@ -181,15 +237,15 @@ export function parseShadertoyJson(value) {
   shader.renderpass.forEach((pass, i) => {
     if (!pass || typeof pass !== 'object') fail(`Pass ${i} is not an object`);
     const type = passType(pass);
-    checkCode(pass.code, `Pass ${i} (${pass.name ?? type})`);
+    checkCode(pass.code, `Pass ${i} (${clip(pass.name ?? type)})`);
     if (type === 'common') common += pass.code + '\n';
     else if (type === 'buffer') buffers.push(pass);
     else if (type === 'image') images.push(pass);
     else if (type === 'cubemap') {
       if (outputId(pass) != null) ctx.cubeOutputs.add(String(outputId(pass)));
       cubes.push(pass);
-    } else if (type === 'sound') warnings.push(`Sound pass "${pass.name ?? 'Sound'}" is not supported: ignored`);
-    else warnings.push(`Pass "${pass.name ?? i}" of type "${type}" is not supported: ignored`);
+    } else if (type === 'sound') warnings.push(`Sound pass "${clip(pass.name ?? 'Sound')}" is not supported: ignored`);
+    else warnings.push(`Pass "${clip(pass.name ?? i)}" of type "${clip(type)}" is not supported: ignored`);
   });
   checkCounts(images.length, buffers.length);
   checkCubes(cubes);
@@ -200,7 +256,7 @@ export function parseShadertoyJson(value) {
     if (outputId(pass) != null) ctx.outputs.set(String(outputId(pass)), letters[i]);
   const lettered = buffers.map((pass, i) => ({ letter: letters[i], pass }));
   const passes = orderPasses(lettered, cubes, images[0], (pass, label) => jsonChannels(pass, label, ctx));
-  return { name, common, passes, warnings };
+  return { name, common, passes, warnings: warnings.list() };
 }
 
 function markupSampler(dataset, i, label, warnings) {
@@ -246,7 +302,9 @@ function markupChannels(dataset, label, ctx) {
 /** `<script data-pass>` records `{ pass, code, dataset }` → the same program as parseShadertoyJson. */
 export function markupPasses(scripts) {
   if (!Array.isArray(scripts)) fail('markupPasses expects an array of scripts');
-  const warnings = [];
+  if (scripts.length > MAX_SHADERTOY_PASSES)
+    fail(`The shader has ${scripts.length} passes; at most ${MAX_SHADERTOY_PASSES} are allowed`);
+  const warnings = warningList();
   const buffers = [];
   const images = [];
   const cubes = [];
@@ -268,5 +326,5 @@ export function markupPasses(scripts) {
   const ctx = { warnings, letters: claimLetters(buffers.map((b) => b.letter)) };
   if (cubes.length) ctx.letters.add(CUBE_A);
   const passes = orderPasses(buffers, cubes, images[0], (script, label) => markupChannels(script.dataset, label, ctx));
-  return { name: 'shadertoy', common, passes, warnings };
+  return { name: 'shadertoy', common, passes, warnings: warnings.list() };
 }

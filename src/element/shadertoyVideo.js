@@ -1,14 +1,12 @@
 import { VideoTexture } from 'three';
 
-// A video that has shown no frame by then is missing (a placeholder and a warning).
-const LOAD_TIMEOUT_MS = 10_000;
-
 /**
  * A video channel's source: a <video> given in el.media, used as the page set it up, or one
  * made for a URL (muted, looped and inline, as Shadertoy plays its videos). Resolves once it
- * has a frame to show. @returns {Promise<{ video: HTMLVideoElement, owned: boolean }>}
+ * has a frame to show; one made here that fails, or whose load `signal` aborts (the loader's
+ * deadline), is let go. @returns {Promise<{ video: HTMLVideoElement, owned: boolean }>}
  */
-export async function loadVideo(source) {
+export async function loadVideo(source, signal) {
   const owned = typeof source === 'string';
   const video = owned ? document.createElement('video') : source;
   if (!(video instanceof HTMLVideoElement)) throw new Error('not a <video>');
@@ -16,16 +14,28 @@ export async function loadVideo(source) {
     Object.assign(video, { crossOrigin: 'anonymous', muted: true, loop: true, playsInline: true, src: source });
     video.play().catch(() => {}); // refused autoplay still shows the first frame
   }
-  if (video.readyState < HTMLMediaElement.HAVE_CURRENT_DATA) await firstFrame(video);
+  try {
+    if (video.readyState < HTMLMediaElement.HAVE_CURRENT_DATA) await firstFrame(video, signal);
+  } catch (error) {
+    if (owned) releaseVideo(video);
+    throw error;
+  }
   return { video, owned };
 }
 
-function firstFrame(video) {
+function firstFrame(video, signal) {
   return new Promise((resolve, reject) => {
-    const timer = setTimeout(() => reject(new Error('no frame')), LOAD_TIMEOUT_MS);
-    video.addEventListener('loadeddata', () => resolve(clearTimeout(timer)), { once: true });
+    video.addEventListener('loadeddata', resolve, { once: true });
     video.addEventListener('error', () => reject(new Error('load failed')), { once: true });
+    signal?.addEventListener('abort', () => reject(signal.reason), { once: true });
   });
+}
+
+/** Stops a video this element made and lets its decoder go. */
+export function releaseVideo(video) {
+  video.pause();
+  video.removeAttribute('src');
+  video.load();
 }
 
 /** A channel's texture of a video (three uploads each new frame), its size and its clock. */
@@ -68,11 +78,7 @@ export class VideoClock {
   }
 
   dispose() {
-    for (const video of this.videos) {
-      video.pause();
-      video.removeAttribute('src');
-      video.load(); // lets the decoder go
-    }
+    this.videos.forEach(releaseVideo);
     this.videos = [];
   }
 }

@@ -39,6 +39,14 @@ export const MAX_SHADERTOY_CODE_CHARS = 256 * 1024;
 export const MAX_SHADERTOY_BUFFERS = 4;
 /** A Shadertoy volume's texels, in bytes. */
 export const MAX_VOLUME_BYTES = 64 * 1024 * 1024;
+/** Passes in one Shadertoy export's renderpass array (Shadertoy's own have at most 8). */
+export const MAX_SHADERTOY_PASSES = 16;
+/** How deeply a Shadertoy export's objects and arrays nest (Shadertoy's own nest 8 deep). */
+export const MAX_SHADERTOY_DEPTH = 32;
+/** Warnings one Shadertoy program logs; past them, one line counts the rest. */
+export const MAX_SHADERTOY_WARNINGS = 20;
+/** Milliseconds a channel's file (an image, a cubemap's faces, a volume, a video's first frame) may take to load. */
+export const MAX_MEDIA_LOAD_MS = 10_000;
 
 /** Frames of feedback buffers simulated for a frozen capture (`frame=N` runs 0..N). */
 export const MAX_SIMULATED_FRAMES = 10_000;
@@ -84,6 +92,8 @@ export const FRAME_BUDGET_MS = 12;
 
 /** An export's tiles are this size at most, so that no single draw runs long enough to lose the context. */
 export const EXPORT_TILE = 256;
+/** Bytes of an exported file carried out of the page at a time (`raylab render` streams it to disk as it is encoded). */
+export const EXPORT_CHUNK_BYTES = 4 * 1024 * 1024;
 
 const deviceLimits = new WeakMap();
 
@@ -114,6 +124,27 @@ export function fitSize(width, height, side, maxPixels = MAX_PIXELS) {
     height: Math.max(1, Math.min(side, Math.floor(height * scale))),
     clamped: true,
   };
+}
+
+/**
+ * Why an export's samples, rate, frame count or frame cannot be, naming the cap; or null.
+ * Each is checked when given: `spp` a whole number 1..MAX_EXPORT_SAMPLES, `fps` in
+ * 0 < fps <= MAX_EXPORT_FPS, `frames` (a recording's count) 1..MAX_EXPORT_FRAMES, `frame`
+ * (a still's, a recording's first or last) a whole number 0..MAX_FRAME.
+ * @param {{ spp?: number, fps?: number, frames?: number, frame?: number }} options
+ * @returns {string|null}
+ */
+export function exportProblem({ spp, fps, frames, frame } = {}) {
+  const whole = (n, min, max) => Number.isInteger(n) && n >= min && n <= max;
+  if (spp !== undefined && !whole(spp, 1, MAX_EXPORT_SAMPLES))
+    return `spp ${spp}: want a whole number from 1 to ${MAX_EXPORT_SAMPLES} (MAX_EXPORT_SAMPLES)`;
+  if (fps !== undefined && !(fps > 0 && fps <= MAX_EXPORT_FPS))
+    return `fps ${fps}: want 0 < fps <= ${MAX_EXPORT_FPS} (MAX_EXPORT_FPS)`;
+  if (frames !== undefined && !whole(frames, 1, MAX_EXPORT_FRAMES))
+    return `${frames} frames: want 1 to ${MAX_EXPORT_FRAMES} (MAX_EXPORT_FRAMES)`;
+  if (frame !== undefined && !whole(frame, 0, MAX_FRAME))
+    return `frame ${frame}: want a whole number from 0 to ${MAX_FRAME} (MAX_FRAME)`;
+  return null;
 }
 
 /** Pixels one frame may have when each pixel also costs `floatBytes` of float render targets, beside `fixedBytes` of fixed-size ones. */

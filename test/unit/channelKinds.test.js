@@ -39,7 +39,8 @@ describe('the channel kind registry', () => {
     expect(SAMPLER_TYPES).toContain(kind.samplerType);
     expect(kind.samplerType).toBe(type);
     expect(typeof kind.load === 'function').toBe(loaded);
-    for (const hook of ['bind', 'live', 'placeholder']) expect(['undefined', 'function']).toContain(typeof kind[hook]);
+    for (const hook of ['bind', 'live', 'placeholder', 'dispose'])
+      expect(['undefined', 'function']).toContain(typeof kind[hook]);
   });
 
   it.each(NOT_KINDS)('%s is no kind, and declares sampler2D', (name) => {

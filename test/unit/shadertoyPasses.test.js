@@ -257,6 +257,82 @@ describe('parseShadertoyJson: refusals', () => {
   });
 });
 
+describe('parseShadertoyJson: the caps on an object given as it is (el.shadertoy = object, the CLI)', () => {
+  const nested = (depth, leaf = 0) => {
+    let value = leaf;
+    for (let i = 0; i < depth; i++) value = { channel: value };
+    return value;
+  };
+  const image = (inputs) => ({ renderpass: [rp('image', 'Image', IMAGE, inputs)] });
+  const commons = (count, code) => ({
+    renderpass: [...Array(count).fill(rp('common', 'Common', code)), rp('image', 'Image', IMAGE)],
+  });
+  const holdsItself = () => {
+    const shader = image([]);
+    shader.renderpass[0].self = shader;
+    return shader;
+  };
+  const DEEP = 'The shader nests deeper than 32 levels';
+  // Each value is made when its case runs: a table of deep objects cannot be printed.
+  it.each([
+    [
+      '3,000 Common passes of 256 Ki',
+      () => commons(3000, 'x'.repeat(MAX_CODE_CHARS)),
+      'The shader is over 2000000 characters as JSON',
+    ],
+    ['3,000 empty Common passes', () => commons(3000, ''), 'The shader has 3001 passes; at most 16 are allowed'],
+    [
+      'nine Common passes of 250,000 characters',
+      () => commons(9, 'x'.repeat(250_000)),
+      'The shader is over 2000000 characters as JSON',
+    ],
+    ['a channel nested 200,000 deep', () => image([nested(200_000)]), DEEP],
+    [
+      'the same as JSON text',
+      () =>
+        `{"renderpass":[{"type":"image","code":"","inputs":[${'{"channel":'.repeat(100_000)}0${'}'.repeat(100_000)}]}]}`,
+      DEEP,
+    ],
+    [
+      'a pass name nested 100,000 deep',
+      () => ({ renderpass: [{ type: 'image', code: IMAGE, name: nested(100_000) }] }),
+      DEEP,
+    ],
+    ['an object that holds itself', holdsItself, DEEP],
+  ])('refuses %s', (_, make, message) => {
+    expect(errorOf(() => parseShadertoyJson(make()))).toEqual({
+      name: 'ShadertoyFormatError',
+      isFormatError: true,
+      message,
+    });
+  });
+
+  it('keeps the first 20 warnings of 490,000 bad inputs and counts the rest in one line', () => {
+    const { warnings } = parseShadertoyJson(image(Array.from({ length: 490_000 }, () => ({}))));
+    expect(warnings).toHaveLength(21);
+    expect(warnings[0]).toBe('Image has an input on channel undefined, outside 0..3: ignored');
+    expect(warnings[20]).toBe('…and 489980 more warnings');
+  });
+
+  it('names a value it will not write out: a long string cut short, an object by its kind', () => {
+    const { warnings } = parseShadertoyJson(
+      image([{ channel: 'x'.repeat(100) }, { channel: [1] }, { channel: 0, ctype: { a: 1 } }]),
+    );
+    expect(warnings).toEqual([
+      `Image has an input on channel "${'x'.repeat(60)}…", outside 0..3: ignored`,
+      'Image has an input on channel an array, outside 0..3: ignored',
+      'Image reads channel 0 from an input of unknown type "an object": black',
+    ]);
+  });
+
+  it('takes an export as deep as Shadertoy writes them', () => {
+    const shader = [
+      { ver: '0.1', info: { name: 'deep enough' }, renderpass: [rp('image', 'Image', IMAGE, API_IMAGE_INPUTS)] },
+    ];
+    expect(parseShadertoyJson(shader).name).toBe('deep enough');
+  });
+});
+
 describe('markupPasses', () => {
   const script = (pass, code, dataset = {}) => ({ pass, code, dataset: { pass, ...dataset } });
 

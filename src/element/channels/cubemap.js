@@ -1,7 +1,22 @@
-import { CubeTexture, ImageLoader } from 'three';
-import { resolvePath } from './shared.js';
+import { CubeTexture } from 'three';
+import { loadImage, mediaUrl, resolvePath } from './shared.js';
 
-const loadImage = (source) => (typeof source === 'string' ? new ImageLoader().loadAsync(source) : source);
+/** An image by URL (its scheme checked), or one given as it is: an image, canvas or bitmap. */
+const faceOf = (source, signal) => (typeof source === 'string' ? loadImage(mediaUrl(source), signal) : source);
+
+/** A face's size in pixels: an image's own, a canvas's or a bitmap's. */
+const sizeOf = (face) => [face?.naturalWidth || face?.width || 0, face?.naturalHeight || face?.height || 0];
+
+/** Six square faces of one size, else an error naming the sizes (the driver would refuse them, and sample black). */
+function cube(faces) {
+  const sizes = faces.map(sizeOf);
+  const [side] = sizes[0];
+  if (!(side > 0) || sizes.some(([width, height]) => width !== side || height !== side))
+    throw new Error(
+      `a cubemap's faces must be square and of one size, not ${sizes.map((s) => s.join('×')).join(', ')}`,
+    );
+  return new CubeTexture(faces);
+}
 
 /**
  * Faces +X, −X, +Y, −Y, +Z, −Z: six images given as an array in el.media; one image in a
@@ -12,13 +27,15 @@ async function load(path, where) {
   const entry = Object.hasOwn(where.media ?? {}, path) ? where.media[path] : null;
   if (Array.isArray(entry)) {
     if (entry.length !== 6) throw new Error(`a cubemap wants 6 faces, not ${entry.length}`);
-    return new CubeTexture(await Promise.all(entry.map(loadImage)));
+    return cube(await Promise.all(entry.map((face) => faceOf(face, where.signal))));
   }
-  const first = await loadImage(resolvePath(path, where));
-  if (first.width * 3 === first.height * 4) return new CubeTexture(splitCross(first));
-  const dot = path.lastIndexOf('.');
+  const first = await faceOf(resolvePath(path, where), where.signal);
+  const [width, height] = sizeOf(first);
+  if (width * 3 === height * 4) return cube(splitCross(first));
+  const dot = path.lastIndexOf('.') > path.lastIndexOf('/') ? path.lastIndexOf('.') : path.length;
   const face = (i) => resolvePath(`${path.slice(0, dot)}_${i}${path.slice(dot)}`, where);
-  return new CubeTexture([first, ...(await Promise.all([1, 2, 3, 4, 5].map((i) => loadImage(face(i)))))]);
+  const rest = [1, 2, 3, 4, 5].map(face); // every face's path checked before any is fetched
+  return cube([first, ...(await Promise.all(rest.map((source) => faceOf(source, where.signal))))]);
 }
 
 // Where each face sits in a horizontal cross, in columns and rows of its cells:

@@ -1,6 +1,7 @@
 import {
   ClampToEdgeWrapping,
   DataTexture,
+  ImageLoader,
   LinearFilter,
   LinearMipmapLinearFilter,
   NearestFilter,
@@ -13,11 +14,61 @@ import {
 // What the channel kinds share: where a path's file comes from, seeded noise, the
 // placeholder checker, and how an input's sampler settings reach a texture.
 
-/** Where a path's file comes from: `el.media[path]`, else the `media` base URL, else the path itself (a URL). */
+// The schemes a channel's file may be read from: no file:, javascript: or the browser's own.
+const SCHEMES = ['http:', 'https:', 'blob:', 'data:'];
+
+/** A path or URL as a message shows it: quoted, a long one (a data: URL) cut short. */
+export const quote = (text) => JSON.stringify(text.length > 96 ? `${text.slice(0, 96)}…` : text);
+
+/** `text` as a URL against `base`, or an error saying it is none. */
+function parseUrl(text, base, what = quote(text)) {
+  try {
+    return new URL(text, base);
+  } catch {
+    throw new Error(`${what} is not a URL`);
+  }
+}
+
+function allowed(url, path) {
+  if (!SCHEMES.includes(url.protocol))
+    throw new Error(`${quote(path)} is a ${url.protocol} URL; a channel reads http(s), blob: and data: URLs only`);
+  return url.href;
+}
+
+/** A Shadertoy path (`/media/a/….png`) inside the `media` base URL: one that would leave it is refused. */
+function inBase(path, base) {
+  const root = parseUrl(base, document.baseURI, `media=${quote(base)}`);
+  if (root.protocol !== 'http:' && root.protocol !== 'https:')
+    throw new Error(`media=${quote(base)} is not an http(s) URL`);
+  root.search = root.hash = '';
+  if (!root.pathname.endsWith('/')) root.pathname += '/';
+  // './' keeps an absolute URL or a '//host' in the path a path; '..' and its encodings are then resolved by the parser.
+  const url = parseUrl(`./${path.slice(1)}`, root, quote(path));
+  if (url.origin !== root.origin || !url.pathname.startsWith(root.pathname))
+    throw new Error(`${quote(path)} leaves the media base ${root.href}`);
+  return url;
+}
+
+/**
+ * Where a path's file comes from: `el.media[path]`, else inside the `media` base URL (a path
+ * starting with `/`), else the path itself (a URL). Throws, saying why, for what is no URL,
+ * leaves the base, or is neither http(s), blob: nor data:.
+ */
 export function resolvePath(path, { media = {}, base = null }) {
-  if (Object.hasOwn(media, path)) return media[path];
-  if (base && path.startsWith('/')) return new URL(path.slice(1), new URL(base, document.baseURI)).href;
-  return new URL(path, document.baseURI).href;
+  if (Object.hasOwn(media, path)) return typeof media[path] === 'string' ? mediaUrl(media[path]) : media[path];
+  if (base && path.startsWith('/')) return allowed(inBase(path, base), path);
+  return mediaUrl(path);
+}
+
+/** A URL given as it is (in el.media, or a path with no base), resolved against the page, if its scheme is allowed. */
+export const mediaUrl = (text) => allowed(parseUrl(text, document.baseURI), text);
+
+/** An image by URL, its load stopped when `signal` aborts (the loader's deadline). @returns {Promise<HTMLImageElement>} */
+export function loadImage(url, signal) {
+  return new Promise((resolve, reject) => {
+    const image = new ImageLoader().load(url, resolve, undefined, () => reject(new Error('the image did not load')));
+    signal?.addEventListener('abort', () => ((image.src = ''), reject(signal.reason)), { once: true });
+  });
 }
 
 /** Whether el.media gives this path's file (then it wins over a noise stand-in). */

@@ -1,5 +1,5 @@
-import { DataTexture, RedFormat, RGBAFormat, Texture, TextureLoader } from 'three';
-import { givenInMedia, noiseBytes, resolvePath } from './shared.js';
+import { DataTexture, RedFormat, RGBAFormat, Texture } from 'three';
+import { givenInMedia, loadImage, noiseBytes, resolvePath } from './shared.js';
 
 // Shadertoy's noise textures are only random numbers: stand-ins of the same size and
 // format, by path. A Map, so that a path named 'constructor' is no noise texture.
@@ -20,8 +20,7 @@ function noiseTexture([size, channels]) {
 async function load(path, where) {
   if (NOISE.has(path) && !givenInMedia(path, where)) return noiseTexture(NOISE.get(path));
   const source = resolvePath(path, where);
-  if (typeof source !== 'string') return new Texture(source);
-  return new TextureLoader().loadAsync(source);
+  return new Texture(typeof source === 'string' ? await loadImage(source, where.signal) : source);
 }
 
 /** `texture:path`: a 2D image, sampled as its input says; a missing one shows the checker. */

@@ -2,11 +2,13 @@ import { Data3DTexture } from 'three';
 import { loadVolume, VOLUME_NOISE, volumeNoise } from '../shadertoyVolume.js';
 import { givenInMedia, noiseBytes, resolvePath } from './shared.js';
 
-/** Shadertoy's Noise3D as a seeded stand-in unless el.media gives the file; else the `.bin` by URL or ArrayBuffer. */
-function load(path, where) {
-  if (VOLUME_NOISE.has(path) && !givenInMedia(path, where))
-    return Promise.resolve(volumeNoise(VOLUME_NOISE.get(path), noiseBytes));
-  return loadVolume(resolvePath(path, where));
+/**
+ * Shadertoy's Noise3D as a seeded stand-in unless el.media gives the file; else the `.bin` by
+ * URL or ArrayBuffer, each side within the context's 3D texture size (`where.maxSide3D`).
+ */
+async function load(path, where) {
+  if (VOLUME_NOISE.has(path) && !givenInMedia(path, where)) return volumeNoise(VOLUME_NOISE.get(path), noiseBytes);
+  return loadVolume(resolvePath(path, where), { signal: where.signal, maxSide: where.maxSide3D });
 }
 
 /** One magenta texel: a sampler3D cannot be bound to the 2D checker. */
