@@ -71,12 +71,16 @@ export interface SnapshotOptions {
   time?: number;
   /** The `frame` uniform (a Shadertoy program runs its buffers for frames 0..frame). */
   frame?: number;
+  /** A Shadertoy program's simulated buffer frames are 1/fps s apart (default 60). */
+  fps?: number;
   /** Tile side in pixels (default 256). */
   tile?: number;
   /** Stops the export: it rejects with an AbortError. */
   signal?: AbortSignal;
   /** Tiles done of the total. */
   onProgress?: (done: number, total: number) => void;
+  /** The file handed over in chunks as it is encoded, each written at `position` (awaited); the export then resolves to null. */
+  onData?: (chunk: Uint8Array, position: number) => unknown;
 }
 
 /** Options of el.record(). */
@@ -244,8 +248,10 @@ export declare class RaylabScene extends HTMLElement {
   /** Frames drawn, frame time, size; null before a scene is mounted. */
   stats(): SceneStats | null;
   /** A PNG of the scene at any size (tiled past the device's limits, up to 8192²), `spp` samples a pixel. */
+  snapshot(options: SnapshotOptions & { onData: NonNullable<SnapshotOptions['onData']> }): Promise<null>;
   snapshot(options?: SnapshotOptions): Promise<Blob>;
   /** A WebM, MP4 or GIF of exact frames: the clock steps 1/fps a frame however slow the scene. */
+  record(options: RecordOptions & { onData: NonNullable<RecordOptions['onData']> }): Promise<null>;
   record(options?: RecordOptions): Promise<Blob>;
 
   addEventListener<K extends keyof RaylabSceneEventMap>(

@@ -3,6 +3,7 @@ import path from 'node:path';
 import { launch } from '../testing/browser.js';
 import { closeHostPage, openScene } from '../testing/scene.js';
 import { formatOfExtension, SINKS } from '../export/sinks.js';
+import { EXPORT_CHUNK_BYTES, exportProblem } from '../runtime/limits.js';
 
 /** What `-o` may end with, as the error and the help name them: ".png, …, .gif or a folder/". */
 export function outputChoices(folder = 'a folder/', file = (extension) => extension) {
@@ -37,6 +38,7 @@ async function open(browser, target, options) {
     time: options.time,
     frame: options.frame ?? null,
     mouse: options.mouse ?? null,
+    packageTransforms: options.packageTransforms,
   });
   if (scene.ready.errors.length) {
     await scene.page.close();
@@ -46,74 +48,159 @@ async function open(browser, target, options) {
   return scene;
 }
 
-// In the page: a still or a recording through the demo page's exporter or the element, as base64.
-async function exportInPage({ kind, options }) {
-  const progress = (done, total) => window.raylabRenderProgress?.(done, total);
-  const settings = { ...options, onProgress: progress };
-  let blob;
-  if (window.raylab?.stage && window.raylab.exporter) {
-    const exporter = await window.raylab.exporter();
-    const stage = window.raylab.stage;
-    blob = kind === 'still' ? await exporter.snapshot(stage, settings) : await exporter.record(stage, settings);
-  } else {
-    const scene = document.querySelector('raylab-scene');
-    blob = kind === 'still' ? await scene.snapshot(settings) : await scene.record(settings);
+/**
+ * In the page: a still, a recording or a PNG sequence through the demo page's exporter or the
+ * element's, each file carried out in chunks of `chunkBytes` at most through
+ * `raylabRenderWrite(k, position, base64)` as it is encoded (k: the file, 0 but for a
+ * sequence's frames), then `raylabRenderClose(k)`. Nothing the size of the file crosses
+ * `page.evaluate`. A page whose exporter predates streaming hands its Blobs over whole, then
+ * in chunks.
+ */
+async function exportInPage({ kind, options, chunkBytes }) {
+  const base64 = (bytes) =>
+    new Promise((resolve, reject) => {
+      const reader = new FileReader();
+      reader.onload = () => resolve(reader.result.slice(reader.result.indexOf(',') + 1));
+      reader.onerror = () => reject(reader.error);
+      reader.readAsDataURL(new Blob([bytes]));
+    });
+  const writer = (k) => async (chunk, position) => {
+    const bytes = chunk instanceof Uint8Array ? chunk : new Uint8Array(chunk);
+    for (let at = 0; at < bytes.length; at += chunkBytes)
+      await window.raylabRenderWrite(k, position + at, await base64(bytes.subarray(at, at + chunkBytes)));
+  };
+  const writeBlob = async (blob, k) => {
+    const write = writer(k);
+    for (let at = 0; at < blob.size; at += chunkBytes)
+      await write(new Uint8Array(await blob.slice(at, at + chunkBytes).arrayBuffer()), at);
+  };
+  const scene = document.querySelector('raylab-scene');
+  const module =
+    window.raylab?.stage && window.raylab.exporter ? await window.raylab.exporter() : await scene.exporter();
+  const stage = window.raylab?.stage ?? scene.stage;
+  const settings = { ...options, onProgress: (done, total) => window.raylabRenderProgress?.(done, total) };
+  if (kind === 'sequence' && !module.recordFrames) {
+    for (let k = 0; k < options.count; k++) {
+      const still = { ...settings, time: options.start + k / options.fps, frame: options.startFrame + k };
+      await writeBlob(await module.snapshot(stage, { ...still, onProgress: null }), k);
+      await window.raylabRenderClose(k);
+      settings.onProgress(k + 1, options.count);
+    }
+    return;
   }
-  const url = await new Promise((resolve, reject) => {
-    const reader = new FileReader();
-    reader.onload = () => resolve(reader.result);
-    reader.onerror = () => reject(reader.error);
-    reader.readAsDataURL(blob);
-  });
-  return url.slice(url.indexOf(',') + 1);
+  if (kind === 'sequence') {
+    const onFrame = async (png, k) => (await writeBlob(png, k), await window.raylabRenderClose(k));
+    await module.recordFrames(stage, { ...settings, onFrame });
+    return;
+  }
+  const run = kind === 'still' ? module.snapshot : module.record;
+  const blob = await run(stage, { ...settings, onData: writer(0) });
+  if (blob) await writeBlob(blob, 0);
+  await window.raylabRenderClose(0);
+}
+
+/** The caps a render's options must keep to (limits.js exportProblem), checked before Chromium starts. */
+function renderProblem(kind, { spp, fps, frame }, [first, last]) {
+  if (kind === 'still') return exportProblem({ spp, frame: frame ?? undefined });
+  return (
+    exportProblem({ spp, fps, frames: last - first, frame: first }) ?? exportProblem({ frame: Math.max(last - 1, 0) })
+  );
+}
+
+/**
+ * The files a render writes, by index (0, or a sequence's frame k): each written at the
+ * positions the page names, no further than its end so far (no holes), then closed.
+ */
+function fileWriter(fileOf, onChunk) {
+  const open = new Map();
+  const written = [];
+  const handle = (k) => {
+    const file = Number.isSafeInteger(k) ? fileOf(k) : null;
+    if (!file) throw new Error(`raylab render: the page wrote to no file it renders (${String(k).slice(0, 20)})`);
+    if (!open.has(k)) {
+      fs.mkdirSync(path.dirname(path.resolve(file)), { recursive: true });
+      open.set(k, { fd: fs.openSync(file, 'w'), size: 0, file });
+      written.push(file);
+    }
+    return open.get(k);
+  };
+  return {
+    written,
+    write(k, position, data) {
+      const out = handle(k);
+      if (typeof data !== 'string' || !Number.isSafeInteger(position) || position < 0 || position > out.size)
+        throw new Error(`raylab render: the page wrote out of place in ${out.file}`);
+      const bytes = Buffer.from(data, 'base64');
+      fs.writeSync(out.fd, bytes, 0, bytes.length, position);
+      out.size = Math.max(out.size, position + bytes.length);
+      onChunk?.(out.file, bytes.length);
+    },
+    close(k) {
+      const out = open.get(k);
+      if (!out) return;
+      fs.closeSync(out.fd);
+      open.delete(k);
+    },
+    closeAll() {
+      for (const k of [...open.keys()]) this.close(k);
+    },
+  };
 }
 
 /**
  * `raylab render`: a still, a video, a GIF or numbered PNGs of a scene, in headless Chromium.
+ * The file is streamed to disk as the page encodes it, in chunks (of EXPORT_CHUNK_BYTES, or
+ * `chunkBytes`); a recording's frames are rendered in order, a program's buffers stepping
+ * once a frame.
  * @param {string} target a URL, a gallery demo's slug, a .glsl or a Shadertoy .json
  * @param {{ output: string, size: number[], time: number, frame?: number|null, mouse?: number[]|null,
- *   spp: number, quality?: string, frames?: number[]|null, fps: number,
- *   onProgress?: (done: number, total: number) => void }} options
+ *   spp: number, quality?: string, frames?: number[]|null, fps: number, chunkBytes?: number,
+ *   onProgress?: (done: number, total: number) => void, onChunk?: (file: string, bytes: number) => void }} options
  *   frame: a still's frame (a Shadertoy program runs its buffers for frames 0..frame); mouse:
- *   the pointer held at X,Y, 0..1 of the image
+ *   the pointer held at X,Y, 0..1 of the image; onChunk: each chunk written
  * @returns {Promise<string[]>} the files written
  */
 export async function render(target, options) {
   const format = outputFormat(options.output);
   const sink = SINKS[format];
   const [width, height] = options.size;
+  const frames = options.frames ?? [0, Math.round(options.fps * 2)];
+  const problem = renderProblem(sink.kind, options, frames);
+  if (problem) throw new RangeError(`raylab render: ${problem}`);
+  const [first, last] = frames;
+  const chunkBytes = Math.max(1024, Math.round(options.chunkBytes ?? EXPORT_CHUNK_BYTES));
+  const frameFile = (k) =>
+    path.join(options.output, `frame-${String(first + k).padStart(5, '0')}${SINKS[sink.frame].extension}`);
+  const fileOf = (k) =>
+    sink.kind === 'sequence' ? k >= 0 && k < last - first && frameFile(k) : k === 0 && options.output;
+  const files = fileWriter(fileOf, options.onChunk);
   const browser = await launch();
   try {
     const { page } = await open(browser, target, options);
-    let tiles = true; // the page reports tiles or frames, except when this loop counts frames itself
-    await page.exposeFunction('raylabRenderProgress', (done, total) => tiles && options.onProgress?.(done, total));
+    await page.exposeFunction('raylabRenderProgress', (done, total) => options.onProgress?.(done, total));
+    await page.exposeFunction('raylabRenderWrite', (k, position, data) => files.write(k, position, data));
+    await page.exposeFunction('raylabRenderClose', (k) => files.close(k));
     const base = { width, height, spp: options.spp };
-    const write = async (file, settings, what) => {
-      const data = await page.evaluate(exportInPage, { kind: what, options: settings });
-      fs.mkdirSync(path.dirname(path.resolve(file)), { recursive: true });
-      fs.writeFileSync(file, Buffer.from(data, 'base64'));
-      return file;
-    };
     const still = {
       ...base,
       time: options.time,
       ...(options.frame === undefined || options.frame === null ? {} : { frame: options.frame }),
     };
-    if (sink.kind === 'still') return [await write(options.output, still, 'still')];
-    const [first, last] = options.frames ?? [0, Math.round(options.fps * 2)];
-    if (sink.kind === 'video') {
-      const video = { ...base, format, fps: options.fps, start: first / options.fps, startFrame: first };
-      return [await write(options.output, { ...video, duration: (last - first) / options.fps }, 'video')];
-    }
-    const files = [];
-    tiles = false;
-    for (let k = first; k < last; k++) {
-      const file = path.join(options.output, `frame-${String(k).padStart(5, '0')}${SINKS[sink.frame].extension}`);
-      files.push(await write(file, { ...base, time: k / options.fps, frame: k }, 'still'));
-      options.onProgress?.(k - first + 1, last - first);
-    }
-    return files;
+    const recording = { ...base, fps: options.fps, start: first / options.fps, startFrame: first };
+    const settings = {
+      still,
+      video: { ...recording, format, duration: (last - first) / options.fps },
+      sequence: { ...recording, duration: (last - first) / options.fps, count: last - first },
+    }[sink.kind];
+    await page.evaluate(exportInPage, { kind: sink.kind, options: settings, chunkBytes });
+    return files.written;
+  } catch (error) {
+    // A video or a still cut short is no file; a sequence's frames written so far are.
+    files.closeAll();
+    if (sink.kind !== 'sequence') for (const file of files.written) fs.rmSync(file, { force: true });
+    throw error;
   } finally {
+    files.closeAll();
     await browser.close();
     await closeHostPage();
   }

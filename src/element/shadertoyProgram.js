@@ -8,6 +8,8 @@ const kinds = (pass) => pass.channels.map((c) => c?.kind ?? null);
 
 // Cube A's faces are 1024² on Shadertoy.
 const CUBE_SIZE = 1024;
+// Frames a second of a frozen clock's simulated buffer frames, where no recording gives its own.
+const SIMULATED_FPS = 60;
 
 /** The Image pass's source, wrapped (what the Stage compiles). */
 export function imageSource(program) {
@@ -67,12 +69,13 @@ function bindInputs(pass, uniforms, inputs) {
  * Image pass: each frame its videos are synced, its buffers drawn in order and the Image
  * pass's channels bound to their newest frames. Under a frozen clock each frame is simulated
  * from frame 0 (cleared buffers, frames 0..N at 1/60 s steps ending at the frozen time), so
- * a capture is the same every run.
+ * a capture is the same every run. An export draws a twin of it (`twin()`): buffers of its
+ * own at the export's size.
  */
 export class ShadertoyBuffers extends StagePart {
-  constructor(stage, { chain, clocks, imageReads, inputs, animates }) {
+  constructor(stage, { chain, clocks, imageReads, inputs, animates, specs }) {
     super();
-    Object.assign(this, { stage, chain, clocks, imageReads, inputs, moving: animates });
+    Object.assign(this, { stage, chain, clocks, imageReads, inputs, specs, moving: animates });
     this.onDispose = null; // what the owner attached beside it (the element's keyboard) goes with it
   }
 
@@ -101,6 +104,11 @@ export class ShadertoyBuffers extends StagePart {
     else chain.draw();
     chain.bind(stage.uniforms, this.imageReads);
     return false;
+  }
+
+  /** The buffers an export draws: targets of their own, so that the page's keep their frames meanwhile. */
+  twin() {
+    return new ExportBuffers(this);
   }
 
   restore() {
@@ -143,26 +151,72 @@ export function attachBuffers(stage, program, inputs) {
   const chain = new BufferChain(stage.renderer, { quad: stage.quad, buffers: specs });
   const imageReads = bufferReads(image, order, stage.uniforms);
   const animates = buffers.length > 0 || inputs.videos.animates;
-  const part = new ShadertoyBuffers(stage, { chain, clocks, imageReads, inputs, animates });
+  const part = new ShadertoyBuffers(stage, { chain, clocks, imageReads, inputs, animates, specs });
   return { part, errors: chain.compile() };
+}
+
+/**
+ * A program's buffers as an export draws them (ShadertoyBuffers.twin): a chain of their own,
+ * at the export's size, under the export's frozen clock. A frame is simulated from frame 0
+ * at 1/fps steps (fps: the recording's, 60 for a still), except a recording's next frame
+ * (`step`), which draws one frame more: a recording's frame k is the still of frame k at the
+ * same fps, and N frames draw the buffers N times plus the first frame's simulation. A frame
+ * already drawn (`changed` false: the still's next tile) only binds the Image pass's channels
+ * again, which the page's own frames may have bound to theirs in between.
+ */
+class ExportBuffers {
+  constructor(part) {
+    this.part = part;
+    this.chain = new BufferChain(part.stage.renderer, { quad: part.stage.quad, buffers: part.specs });
+    this.chain.compile(); // the part's own compile reported the errors
+    this.drawn = null; // the size and fps of the frame last drawn
+  }
+
+  /** @param {{ width: number, height: number, changed: boolean, step?: boolean, fps?: number }} frame */
+  draw({ width, height, changed, step = false, fps = SIMULATED_FPS }) {
+    const { chain, part } = this;
+    const { uniforms } = part.stage;
+    const drawn = `${width}x${height}@${fps}`;
+    if (changed || this.drawn !== drawn) {
+      part.inputs.videos.sync(true, uniforms.iTime.value);
+      for (const clock of part.clocks) clock();
+      chain.resize(width, height);
+      if (step && this.drawn === drawn)
+        withFrameClock(uniforms, uniforms.iFrame.value, uniforms.iTime.value, fps, () => chain.draw());
+      else simulate(chain, uniforms, fps);
+      this.drawn = drawn;
+    }
+    chain.bind(uniforms, part.imageReads);
+    return false;
+  }
+
+  dispose() {
+    this.chain.dispose();
+  }
 }
 
 let warned = null;
 const warnOnce = (message) => warned !== message && console.warn(`raylab-scene: ${(warned = message)}`);
 
-/** Frames 0..N of the buffers from cleared targets, N the frozen frame, the last at the frozen time. */
-function simulate(chain, uniforms) {
-  const { iFrame, iTime, iTimeDelta, iFrameRate } = uniforms;
-  const [frame, time, delta, rate] = [iFrame.value, iTime.value, iTimeDelta.value, iFrameRate.value];
+/** Runs `body` with the clock's uniforms at `frame`, `time` (iDate's seconds too), a step of 1 / fps; then puts them back. */
+function withFrameClock(uniforms, frame, time, fps, body) {
+  const { iFrame, iTime, iTimeDelta, iFrameRate, iDate } = uniforms;
+  const saved = [iFrame.value, iTime.value, iTimeDelta.value, iFrameRate.value, iDate.value];
+  [iFrame.value, iTime.value, iTimeDelta.value, iFrameRate.value] = [frame, time, 1 / fps, fps];
+  iDate.value = [...saved[4].slice(0, 3), time];
+  try {
+    body();
+  } finally {
+    [iFrame.value, iTime.value, iTimeDelta.value, iFrameRate.value, iDate.value] = saved;
+  }
+}
+
+/** Frames 0..N of the buffers from cleared targets, N the frozen frame, the last at the frozen time, 1 / fps apart. */
+function simulate(chain, uniforms, fps = SIMULATED_FPS) {
+  const [frame, time] = [uniforms.iFrame.value, uniforms.iTime.value];
   if (frame > MAX_SIMULATED_FRAMES)
     warnOnce(`frame=${frame}: buffers simulated for frames 0..${MAX_SIMULATED_FRAMES} only`);
   chain.clear();
-  for (let k = 0; k <= Math.min(frame, MAX_SIMULATED_FRAMES); k++) {
-    iFrame.value = k;
-    iTime.value = time - (frame - k) / 60;
-    iTimeDelta.value = 1 / 60;
-    iFrameRate.value = 60;
-    chain.draw();
-  }
-  [iFrame.value, iTime.value, iTimeDelta.value, iFrameRate.value] = [frame, time, delta, rate];
+  for (let k = 0; k <= Math.min(frame, MAX_SIMULATED_FRAMES); k++)
+    withFrameClock(uniforms, k, time - (frame - k) / fps, fps, () => chain.draw());
 }

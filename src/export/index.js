@@ -6,9 +6,9 @@
  * (el.snapshot, el.record), the demo pages' Export panel and `raylab render`.
  */
 import { Exporter, exportSizeProblem } from '../runtime/Exporter.js';
-import { MAX_EXPORT_FPS, MAX_EXPORT_FRAMES } from '../runtime/limits.js';
+import { EXPORT_CHUNK_BYTES, exportProblem } from '../runtime/limits.js';
 import { openSink } from './openSink.js';
-import { formatsOf } from './sinks.js';
+import { formatsOf, SINKS } from './sinks.js';
 
 export { exportSizeProblem } from '../runtime/Exporter.js';
 export { MAX_EXPORT_PIXELS } from '../runtime/limits.js';
@@ -23,10 +23,18 @@ function sizeOf(stage, { width, height }) {
   return { width: Math.round(width ?? stage.canvas.width), height: Math.round(height ?? stage.canvas.height) };
 }
 
+/** Refuses the first of a recording's problems (each naming its cap: limits.js exportProblem) before anything is drawn. */
+function check(...problems) {
+  const problem = problems.find((p) => p);
+  if (problem) throw new RangeError(problem);
+}
+
 /**
  * A PNG of the scene. @param {{ width?: number, height?: number, spp?: number, time?: number,
- * frame?: number, signal?: AbortSignal, onProgress?: (done: number, total: number) => void }} options
- * @returns {Promise<Blob>}
+ * frame?: number, signal?: AbortSignal, onProgress?: (done: number, total: number) => void,
+ * onData?: (chunk: Uint8Array, position: number) => unknown }} options
+ *   onData: the file handed over in chunks (each awaited) instead of returned
+ * @returns {Promise<Blob|null>} the PNG; null when it went to onData
  */
 export async function snapshot(stage, options = {}) {
   const exporter = new Exporter(stage);
@@ -35,7 +43,7 @@ export async function snapshot(stage, options = {}) {
     const image = await exporter.still({ ...options, ...size, time: options.time ?? stage.uniforms.time.value });
     const sink = await openSink(STILL, size);
     await sink.add(image, 0);
-    return await sink.finish();
+    return await handOver(await sink.finish(), options.onData);
   } finally {
     exporter.dispose();
   }
@@ -46,41 +54,82 @@ export async function snapshot(stage, options = {}) {
  * startFrame + k (default: start × fps, rounded).
  * @param {{ fps?: number, duration?: number, start?: number, startFrame?: number, width?: number, height?: number,
  *   format?: 'webm'|'mp4'|'gif', spp?: number, signal?: AbortSignal,
- *   onProgress?: (done: number, total: number) => void }} options
- * @returns {Promise<Blob>}
+ *   onProgress?: (done: number, total: number) => void,
+ *   onData?: (chunk: Uint8Array, position: number) => unknown }} options
+ *   onData: the file streamed as it is encoded, each chunk written at `position` (awaited:
+ *   a slow writer holds the encoder back); the file is then never whole in the page
+ * @returns {Promise<Blob|null>} the file; null when it went to onData
  */
 export async function record(stage, options = {}) {
-  const { fps = 30, duration = 2, start = 0, format = 'webm', spp = 1, signal, onProgress } = options;
-  const startFrame = options.startFrame ?? Math.round(start * fps);
-  const { width, height } = sizeOf(stage, options);
+  const { format = 'webm', onData } = options;
   if (!FORMATS.includes(format)) throw new RangeError(`format ${format}: want ${FORMATS.join(', ')}`);
-  if (!(fps > 0 && fps <= MAX_EXPORT_FPS)) throw new RangeError(`fps ${fps}: want 0 < fps <= ${MAX_EXPORT_FPS}`);
-  const count = Math.round(fps * duration);
-  if (!(count >= 1 && count <= MAX_EXPORT_FRAMES))
-    throw new RangeError(`${count} frames: want 1 to ${MAX_EXPORT_FRAMES}`);
-  const problem = exportSizeProblem(width, height);
-  if (problem) throw new RangeError(`cannot export ${problem}`);
-  const sink = await openSink(format, { width, height, fps });
+  const plan = recording(stage, options);
   const exporter = new Exporter(stage);
   try {
-    for (let k = 0; k < count; k++) {
-      const image = await exporter.still({ width, height, spp, time: start + k / fps, frame: startFrame + k, signal });
-      await sink.add(image, k);
-      onProgress?.(k + 1, count);
+    exporter.checkPrepasses(plan.size.width, plan.size.height);
+    const sink = await openSink(format, { ...plan.size, fps: plan.fps, onData });
+    try {
+      await eachFrame(exporter, plan, options, (image, k) => sink.add(image, k));
+      return await handOver(await sink.finish(), onData);
+    } catch (error) {
+      sink.cancel();
+      throw error;
     }
-    return await sink.finish();
-  } catch (error) {
-    sink.cancel();
-    throw error;
   } finally {
     exporter.dispose();
   }
 }
 
-/** A Blob as base64 text (what `raylab render` carries out of the page). */
-export async function blobBase64(blob) {
-  const bytes = new Uint8Array(await blob.arrayBuffer());
-  let text = '';
-  for (let i = 0; i < bytes.length; i += 0x8000) text += String.fromCharCode(...bytes.subarray(i, i + 0x8000));
-  return btoa(text);
+/**
+ * The frames `record` would encode, each a PNG of its own handed to `onFrame(png, k)` (awaited),
+ * k from 0: a PNG sequence (`raylab render … -o frames/`).
+ * @param {{ fps?: number, duration?: number, start?: number, startFrame?: number, width?: number,
+ *   height?: number, spp?: number, signal?: AbortSignal, onProgress?: (done: number, total: number) => void,
+ *   onFrame: (png: Blob, k: number) => unknown }} options
+ */
+export async function recordFrames(stage, options) {
+  const plan = recording(stage, options);
+  const format = SINKS[formatsOf('sequence')[0]].frame;
+  const exporter = new Exporter(stage);
+  try {
+    await eachFrame(exporter, plan, options, async (image, k) => {
+      const sink = await openSink(format, plan.size);
+      await sink.add(image, 0);
+      await options.onFrame(await sink.finish(), k);
+    });
+  } finally {
+    exporter.dispose();
+  }
+}
+
+/** A recording's size, rate and frames, checked against the caps. */
+function recording(stage, { fps = 30, duration = 2, start = 0, startFrame, spp = 1, ...options }) {
+  const first = startFrame ?? Math.round(start * fps);
+  const size = sizeOf(stage, options);
+  check(exportProblem({ fps }));
+  const count = Math.round(fps * duration);
+  check(exportProblem({ frames: count, spp, frame: first }), exportProblem({ frame: first + count - 1 }));
+  const problem = exportSizeProblem(size.width, size.height);
+  if (problem) throw new RangeError(`cannot export ${problem}`);
+  return { size, fps, start, first, count, spp };
+}
+
+/**
+ * Renders a recording's frames in order, each handed to `add(image, k)`: one exporter for all
+ * of them, so that a program's buffers step once a frame after the first frame's simulation.
+ */
+async function eachFrame(exporter, { size, fps, start, first, count, spp }, { signal, onProgress }, add) {
+  for (let k = 0; k < count; k++) {
+    const frame = { ...size, spp, time: start + k / fps, frame: first + k, fps, step: k > 0, signal };
+    await add(await exporter.still(frame), k);
+    onProgress?.(k + 1, count);
+  }
+}
+
+/** A sink's result: a Blob returned, or handed to onData in chunks of EXPORT_CHUNK_BYTES; null when it streamed its own. */
+async function handOver(blob, onData) {
+  if (!onData || !blob) return blob;
+  for (let at = 0; at < blob.size; at += EXPORT_CHUNK_BYTES)
+    await onData(new Uint8Array(await blob.slice(at, at + EXPORT_CHUNK_BYTES).arrayBuffer()), at);
+  return null;
 }

@@ -5,13 +5,14 @@ const ENCODERS = import.meta.glob('./sinks/*.js');
 
 /**
  * An encoder for `format` at this size: its sink's module (SINKS[format].encoder) loaded,
- * then opened.
- * @returns {Promise<{ add(image: ImageData, k: number): unknown, finish(): Promise<Blob>|Blob, cancel(): void }>}
+ * then opened. `onData(chunk, position)`, where the sink streams (video, GIF), takes the file
+ * as it is encoded, and finish() returns null; a sink that does not stream returns its Blob.
+ * @returns {Promise<{ add(image: ImageData, k: number): unknown, finish(): Promise<Blob|null>|Blob, cancel(): void }>}
  */
-export async function openSink(format, { width, height, fps }) {
+export async function openSink(format, { width, height, fps, onData }) {
   const sink = SINKS[format];
   const load = sink?.encoder && ENCODERS[`./sinks/${sink.encoder}.js`];
   if (!load) throw new RangeError(`format ${format}: no encoder`);
   const { open } = await load();
-  return open({ format, ...sink }, { width, height, fps });
+  return open({ format, ...sink }, { width, height, fps, onData });
 }

@@ -2,7 +2,16 @@ import { FloatType, NearestFilter, RGBAFormat, UnsignedByteType, WebGLRenderTarg
 import { Accumulation } from './Accumulation.js';
 import { shaderTime } from './Clock.js';
 import { jitter, offsetPass, OFFSET_UNIFORM } from './jitter.js';
-import { EXPORT_TILE, MAX_EXPORT_PIXELS, MAX_EXPORT_SAMPLES, MAX_EXPORT_SIDE, maxSide } from './limits.js';
+import {
+  EXPORT_TILE,
+  exportProblem,
+  fitSize,
+  MAX_EXPORT_PIXELS,
+  MAX_EXPORT_SIDE,
+  MAX_FLOAT_TARGET_BYTES,
+  maxSide,
+  pixelBudget,
+} from './limits.js';
 
 /** Why a size cannot be exported, or null. */
 export function exportSizeProblem(width, height) {
@@ -35,6 +44,7 @@ export class Exporter {
     this.renderer = stage.renderer;
     this.pass = null;
     this.linkedRefined = null;
+    this.prepasses = null; // what draws the prepass parts for this export, made on the first still
   }
 
   /** The stage's Monte Carlo part, when it has one. */
@@ -62,27 +72,39 @@ export class Exporter {
 
   /**
    * @param {{ width: number, height: number, spp?: number, time?: number, frame?: number,
-   *   tile?: number, signal?: AbortSignal, onProgress?: (done: number, total: number) => void }} options
+   *   fps?: number, step?: boolean, tile?: number, signal?: AbortSignal,
+   *   onProgress?: (done: number, total: number) => void }} options
+   *   fps: the rate of a program's simulated buffer frames (a recording's; 60 when not given);
+   *   step: this still is the frame after the last one this exporter drew, 1 / fps later (a
+   *   recording's next frame): a program's buffers draw one frame more, not frames 0..N again
    * @returns {Promise<ImageData>} rows from the top, as a canvas wants them
    */
-  async still({ width, height, spp = 1, time, frame, tile = EXPORT_TILE, signal, onProgress }) {
+  async still({ width, height, spp = 1, time, frame, fps, step = false, tile = EXPORT_TILE, signal, onProgress }) {
     const problem = exportSizeProblem(width, height);
     if (problem) throw new RangeError(`cannot export ${problem}`);
+    const capped = exportProblem({ spp, frame, fps });
+    if (capped) throw new RangeError(capped);
     const gl = this.renderer.getContext();
     if (gl.isContextLost()) throw new Error('the WebGL context is lost');
+    this.checkPrepasses(width, height);
     const side = Math.max(16, Math.min(Number.isFinite(tile) ? Math.round(tile) : EXPORT_TILE, maxSide(gl)));
-    const samples = Number.isFinite(spp) ? Math.max(1, Math.min(MAX_EXPORT_SAMPLES, Math.round(spp))) : 1;
-    this.link(samples);
+    this.link(spp);
     const image = new ImageData(width, height);
     const tiles = [];
     for (let y = 0; y < height; y += side)
       for (let x = 0; x < width; x += side) tiles.push([x, y, Math.min(side, width - x), Math.min(side, height - y)]);
-    this.preparePrepasses(width, height, time, frame);
     const targets = this.makeTargets(side);
+    const clock = { width, height, time, frame };
+    const prepass = { renderer: this.renderer, width, height, frozen: true, changed: true, fps, step };
     try {
       for (const [i, [x, y, w, h]] of tiles.entries()) {
         checkAbort(signal);
-        const pixels = this.withUniforms({ width, height, time, frame }, () => this.tile(targets, x, y, w, h, samples));
+        const pixels = this.withUniforms(clock, () => {
+          // Every tile: the page may have drawn its own frame (and bound its own buffers) in between.
+          this.drawPrepasses(prepass);
+          prepass.changed = false;
+          return this.tile(targets, x, y, w, h, spp);
+        });
         place(image, pixels, x, y, w, h);
         onProgress?.(i + 1, tiles.length);
         await nextTask();
@@ -114,14 +136,38 @@ export class Exporter {
     };
   }
 
-  /** The parts drawn before the scene's pass (a Shadertoy program's buffers), run once at the export's size, under a frozen clock. */
-  preparePrepasses(width, height, time, frame) {
+  /**
+   * The parts drawn before the scene's pass (a Shadertoy program's buffers) are drawn whole at
+   * the export's size: refused past the device's side, or past MAX_FLOAT_TARGET_BYTES of float
+   * targets (their bytesPerPixel at that size and their fixedBytes), naming the largest size
+   * of the same aspect that fits.
+   */
+  checkPrepasses(width, height) {
     const prepasses = this.stage.parts.filter((p) => p.prepass);
     if (!prepasses.length) return;
     const side = maxSide(this.renderer.getContext());
     if (width > side || height > side) throw new RangeError(`a program with buffers exports at most ${side} a side`);
-    const drawn = { renderer: this.renderer, width, height, frozen: true, changed: true };
-    this.withUniforms({ width, height, time, frame }, () => prepasses.forEach((p) => p.draw(drawn)));
+    const perPixel = prepasses.reduce((sum, p) => sum + p.bytesPerPixel, 0);
+    const fixed = prepasses.reduce((sum, p) => sum + p.fixedBytes, 0);
+    const bytes = perPixel * width * height + fixed;
+    if (bytes <= MAX_FLOAT_TARGET_BYTES) return;
+    const fit = fitSize(width, height, side, pixelBudget(perPixel, fixed));
+    const mib = (n) => `${Math.ceil(n / 2 ** 20)} MiB`;
+    throw new RangeError(
+      `cannot export ${width}×${height}: the program's buffers would take ${mib(bytes)} of float targets, ` +
+        `over MAX_FLOAT_TARGET_BYTES (${mib(MAX_FLOAT_TARGET_BYTES)}); the largest of this aspect that fits is ${fit.width}×${fit.height}`,
+    );
+  }
+
+  /**
+   * Draws the prepass parts for this export, under its frozen clock: each part's twin (targets
+   * of the export's own, `twin()`), or the part itself once per still where it has none.
+   */
+  drawPrepasses(frame) {
+    this.prepasses ??= this.stage.parts
+      .filter((p) => p.prepass)
+      .map((p) => p.twin() ?? { draw: (f) => f.changed && p.draw(f), dispose() {} });
+    for (const prepass of this.prepasses) prepass.draw(frame);
   }
 
   /** One tile's pixels (rows from the bottom, RGBA bytes). */
@@ -186,6 +232,8 @@ export class Exporter {
     this.pass?.dispose();
     this.pass = null;
     this.linkedRefined = null;
+    for (const prepass of this.prepasses ?? []) prepass.dispose();
+    this.prepasses = null;
   }
 }
 

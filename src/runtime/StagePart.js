@@ -61,6 +61,14 @@ export class StagePart {
     return false;
   }
 
+  /**
+   * A prepass's copy with targets of its own, for an export that steps it frame by frame
+   * without disturbing the page's; null: an export draws the part itself, once per still.
+   */
+  twin() {
+    return null;
+  }
+
   /** Forgets what it gathered (the scene changed). */
   reset() {}
 

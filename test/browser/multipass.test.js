@@ -489,3 +489,157 @@ describe('Shadertoy details', () => {
     expect(warnings).toEqual([]);
   });
 });
+
+describe('Shadertoy buffers in an export', () => {
+  // Buffer A feeds back on itself and on the clock (iTime, iTimeDelta, iFrame): a frame out of
+  // step, or a step at another rate, shows in every later frame. At fps 32, k / fps is exact in
+  // binary, so a recording's stepped clock and a still's simulated one agree to the bit.
+  const feedback =
+    pass(
+      'buffer-a',
+      `void mainImage(out vec4 c, in vec2 f) {
+        vec4 last = texelFetch(iChannel0, ivec2(f), 0);
+        c = vec4(last.r + 1.0 / 255.0, fract(last.g + 0.37 * iTime + 0.011 * f.x),
+                 fract(last.b + 7.0 * iTimeDelta + 0.013 * float(iFrame) + 0.02 * f.y), 1.0);
+      }`,
+      'data-channel0="buffer-a"',
+    ) +
+    pass(
+      'image',
+      'void mainImage(out vec4 c, in vec2 f) { c = vec4(texelFetch(iChannel0, ivec2(f), 0).rgb, 1.0); }',
+      'data-channel0="buffer-a"',
+    );
+
+  /** In the page: an element (`paused` or drawing its own frames meanwhile) and the export module, with a count of draw calls. */
+  const setUp = async (html, attributes) => {
+    const holder = document.createElement('div');
+    holder.innerHTML = `<raylab-scene ${attributes} style="width:8px;height:4px">${html}</raylab-scene>`;
+    document.body.append(holder);
+    const scene = holder.firstElementChild;
+    const { errors } = await scene.ready;
+    const exporter = await scene.exporter();
+    const counter = { draws: 0 };
+    const proto = WebGL2RenderingContext.prototype;
+    const originals = { drawArrays: proto.drawArrays, drawElements: proto.drawElements };
+    for (const [name, original] of Object.entries(originals))
+      proto[name] = function (...args) {
+        counter.draws += 1;
+        return original.apply(this, args);
+      };
+    const pixels = async (blob) => {
+      const bitmap = await createImageBitmap(blob);
+      const context = Object.assign(document.createElement('canvas'), {
+        width: bitmap.width,
+        height: bitmap.height,
+      }).getContext('2d');
+      context.drawImage(bitmap, 0, 0);
+      return context.getImageData(0, 0, bitmap.width, bitmap.height).data;
+    };
+    const done = () => {
+      Object.assign(proto, originals);
+      holder.remove();
+    };
+    return { scene, errors, exporter, counter, pixels, done };
+  };
+
+  it('a recording steps its buffers once a frame: each frame is the still at that frame, and N frames draw O(N)', async () => {
+    const result = await page.evaluate(
+      async (html, setUpSource) => {
+        const setUp = eval(`(${setUpSource})`);
+        const [width, height, fps] = [300, 20, 32]; // two tiles a frame
+        // Drawing its own frames meanwhile: the export's buffers are its own.
+        const live = await setUp(html, '');
+        const frames = [];
+        await live.exporter.recordFrames(live.scene.stage, {
+          width,
+          height,
+          fps,
+          duration: 12 / fps,
+          onFrame: async (png, k) => (frames[k] = await live.pixels(png)),
+        });
+        const differing = [];
+        for (const [k, frame] of frames.entries()) {
+          const still = await live.pixels(await live.scene.snapshot({ width, height, time: k / fps, frame: k, fps }));
+          let count = 0;
+          for (let i = 0; i < still.length; i++) if (still[i] !== frame[i]) count++;
+          differing.push(count);
+        }
+        live.done();
+        // Paused, the page draws only after each still: the draws are the export's.
+        const draws = {};
+        for (const count of [6, 30]) {
+          const paused = await setUp(html, 'paused');
+          const before = paused.counter.draws;
+          await paused.exporter.recordFrames(paused.scene.stage, {
+            width,
+            height,
+            fps,
+            duration: count / fps,
+            onFrame: () => {},
+          });
+          draws[count] = paused.counter.draws - before;
+          paused.done();
+        }
+        const red = frames.map((f) => f[0]); // frame k has drawn Buffer A k + 1 times
+        return { errors: live.errors, count: frames.length, differing, draws, red };
+      },
+      feedback,
+      setUp.toString(),
+    );
+    expect(result.errors).toEqual([]);
+    expect(result.count).toBe(12);
+    expect(result.red).toEqual([...Array(12).keys()].map((k) => k + 1));
+    expect(result.differing).toEqual(Array(12).fill(0));
+    // A frame: one Buffer A draw, two tiles, the page's own frame after it; 30 frames from 0
+    // would be 465 Buffer A draws alone.
+    console.log(`draws: 6 frames ${result.draws[6]}, 30 frames ${result.draws[30]}`);
+    expect(result.draws[30]).toBeLessThanOrEqual(6 * 30);
+    expect(result.draws[30] / result.draws[6]).toBeLessThan(6);
+  });
+
+  it('refuses an export whose buffers pass MAX_FLOAT_TARGET_BYTES, naming the largest size that fits, which renders', async () => {
+    // Four buffers, two RGBA32F targets each: 128 bytes a pixel, 2,097,152 pixels in 256 MiB.
+    const step = 'void mainImage(out vec4 c, in vec2 f) { c = texelFetch(iChannel0, ivec2(f), 0) + 0.25; }';
+    const html =
+      pass('buffer-a', step, 'data-channel0="buffer-d"') +
+      pass('buffer-b', step, 'data-channel0="buffer-a"') +
+      pass('buffer-c', step, 'data-channel0="buffer-b"') +
+      pass('buffer-d', step, 'data-channel0="buffer-c"') +
+      pass(
+        'image',
+        'void mainImage(out vec4 c, in vec2 f) { c = vec4(texelFetch(iChannel0, ivec2(f), 0).rgb, 1.0); }',
+        'data-channel0="buffer-d"',
+      );
+    const result = await page.evaluate(
+      async (html, setUpSource) => {
+        const setUp = eval(`(${setUpSource})`);
+        const { scene, errors, done } = await setUp(html, 'paused time="0" frame="0"');
+        const message = (promise) =>
+          promise.then(
+            () => 'rendered',
+            (error) => `${error.name}: ${error.message}`,
+          );
+        const over = await message(scene.snapshot({ width: 4096, height: 1024 }));
+        const recording = await message(scene.record({ width: 4096, height: 1024, fps: 1, duration: 1 }));
+        const [, w, h] = /fits is (\d+)×(\d+)/.exec(over) ?? [];
+        const fits = await scene.snapshot({ width: Number(w), height: Number(h) });
+        const bitmap = await createImageBitmap(fits);
+        const canvas = Object.assign(document.createElement('canvas'), { width: 1, height: 1 });
+        canvas.getContext('2d').drawImage(bitmap, -bitmap.width + 1, 0); // the top-right pixel
+        const corner = Array.from(canvas.getContext('2d').getImageData(0, 0, 1, 1).data);
+        done();
+        return { errors, over, recording, size: [bitmap.width, bitmap.height], corner };
+      },
+      html,
+      setUp.toString(),
+    );
+    expect(result.errors).toEqual([]);
+    expect(result.over).toBe(
+      "RangeError: cannot export 4096×1024: the program's buffers would take 512 MiB of float targets, over MAX_FLOAT_TARGET_BYTES (256 MiB); the largest of this aspect that fits is 2896×724",
+    );
+    expect(result.recording).toBe(result.over);
+    expect(result.size).toEqual([2896, 724]);
+    // Frame 0: A, B, C, D each add 0.25 to a cleared buffer: D holds 1.0 in every pixel.
+    expect(result.corner).toEqual([255, 255, 255, 255]);
+  });
+});

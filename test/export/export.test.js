@@ -184,23 +184,34 @@ describe('video and GIF', () => {
     await page.close();
   });
 
-  it('refuses a format, an fps or a frame count past its cap with a message, and makes MP4 of its type', async () => {
+  it('refuses a format, an fps, a frame count, samples or a frame past its cap, naming it, and makes MP4 of its type', async () => {
     const { page, problems } = await openScene();
     const result = await page.evaluate(async () => {
       const scene = document.querySelector('raylab-scene');
       const refusal = (options) => scene.record({ width: 16, height: 16, ...options }).catch((e) => e.message);
+      const still = (options) => scene.snapshot({ width: 16, height: 16, ...options }).catch((e) => e.message);
       const mp4 = await scene.record({ fps: 4, duration: 0.5, width: 32, height: 32, format: 'mp4' });
       return {
         format: await refusal({ format: 'jpeg' }),
         fps: await refusal({ fps: 241 }),
         frames: await refusal({ fps: 240, duration: 1000 }),
+        spp: await refusal({ spp: 4097 }),
+        lastFrame: await refusal({ startFrame: 2 ** 31 - 2, fps: 2, duration: 1.5 }), // frames …646, …647, …648
+        stillSpp: await still({ spp: 4097 }),
+        stillFrame: await still({ frame: 2 ** 31 }),
+        negativeFrame: await still({ frame: -1 }),
         mp4: [mp4.type, mp4.size > 0],
       };
     });
     expect(result).toEqual({
       format: 'format jpeg: want webm, mp4, gif',
-      fps: 'fps 241: want 0 < fps <= 240',
-      frames: '240000 frames: want 1 to 100000',
+      fps: 'fps 241: want 0 < fps <= 240 (MAX_EXPORT_FPS)',
+      frames: '240000 frames: want 1 to 100000 (MAX_EXPORT_FRAMES)',
+      spp: 'spp 4097: want a whole number from 1 to 4096 (MAX_EXPORT_SAMPLES)',
+      lastFrame: 'frame 2147483648: want a whole number from 0 to 2147483647 (MAX_FRAME)',
+      stillSpp: 'spp 4097: want a whole number from 1 to 4096 (MAX_EXPORT_SAMPLES)',
+      stillFrame: 'frame 2147483648: want a whole number from 0 to 2147483647 (MAX_FRAME)',
+      negativeFrame: 'frame -1: want a whole number from 0 to 2147483647 (MAX_FRAME)',
       mp4: ['video/mp4', true],
     });
     expect(problems).toEqual([]);
