@@ -42,8 +42,19 @@ export interface CapturedReady {
 
 /** Finds a Chrome or Chromium (CHROME_PATH, the system's, then puppeteer's cache); throws NO_CHROME_HELP when none. */
 export declare function findChrome(): string;
-/** Flags for headless Chromium on SwiftShader (software WebGL 2), with no network chatter. */
+/** The flags launch() gives Chromium in this process: SwiftShader, no network chatter; `--no-sandbox` only where sandboxOff() says so. */
 export declare const CHROME_FLAGS: string[];
+/** What sandboxOff() and chromeFlags() look at (this process's uid and environment by default). */
+export interface SandboxMachine {
+  /** The user id; 0 (root) turns the sandbox off. */
+  uid?: number;
+  /** RAYLAB_NO_SANDBOX set (not '', '0' or 'false') turns it off. */
+  env?: Record<string, string | undefined>;
+}
+/** Whether Chromium runs without its sandbox: as root, or when RAYLAB_NO_SANDBOX is set. */
+export declare function sandboxOff(machine?: SandboxMachine): boolean;
+/** The flags for headless Chromium on SwiftShader, `--no-sandbox` first where sandboxOff(machine) says so. */
+export declare function chromeFlags(machine?: SandboxMachine): string[];
 /** The message findChrome throws when it finds no Chromium. */
 export declare const NO_CHROME_HELP: string;
 
@@ -133,6 +144,8 @@ export interface MatchGoldenOptions {
   threshold?: number;
   /** Where <name>.actual.png, .expected.png and .diff.png go on a failure (default: nowhere). */
   outputDir?: string | null;
+  /** A folder (or several): a golden or image whose path, links followed, leads out of them is neither read nor written (it throws). */
+  within?: string | string[] | null;
 }
 
 /** What matchGolden() gives. */
@@ -185,6 +198,8 @@ export interface ReadSceneOptions {
   root?: string;
   /** For a `.json` export: its media paths mapped to local files (relative to the JSON's folder). */
   media?: Record<string, string>;
+  /** false: the bundler runs no `glslify.transform` module a package.json names (default true, as glslify). */
+  packageTransforms?: boolean;
 }
 
 /** Options of captureScene(). */
@@ -287,6 +302,8 @@ export interface TestScenesOptions {
   maxShare?: number;
   /** The goldens folder (default `<dir>/goldens`). */
   goldens?: string;
+  /** false: run no `glslify.transform` module a package.json names (default true, as glslify). */
+  packageTransforms?: boolean;
   /** Called before each scene, and once at the end with done === total. */
   onProgress?: (done: number, total: number, scene: string) => void;
 }

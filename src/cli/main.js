@@ -4,7 +4,7 @@ import { MAX_DIFF_SHARE, PIXEL_THRESHOLD } from '../testing/compare.js';
 import { testScenes } from '../testing/suite.js';
 import { initProject } from './init.js';
 import { outputChoices, render } from './render.js';
-import { formatTable, progress } from './table.js';
+import { formatTable, printable, progress } from './table.js';
 
 const { version } = JSON.parse(fs.readFileSync(new URL('../../package.json', import.meta.url), 'utf8'));
 
@@ -35,11 +35,14 @@ async function runTest(dir, options) {
     threshold: options.threshold,
     maxShare: options.maxDiff,
     goldens: options.goldens,
+    packageTransforms: options.transforms !== false,
     onProgress: progress(),
   };
   const { rows, ok } = await testScenes(dir, settings);
   if (rows.length === 0) {
-    console.error(`raylab test: no scenes under ${dir} (a .glsl with main() or mainImage(), or a Shadertoy .json)`);
+    console.error(
+      `raylab test: no scenes under ${printable(dir)} (a .glsl with main() or mainImage(), or a Shadertoy .json)`,
+    );
     return 1;
   }
   const share = (r) => (r.share === null ? '-' : `${(r.share * 100).toFixed(2)}%`);
@@ -81,19 +84,24 @@ async function runRender(target, options) {
     quality: options.quality,
     frames: options.frames ?? null,
     fps: options.fps,
+    packageTransforms: options.transforms !== false,
     onProgress: bar(),
   });
   const seconds = ((performance.now() - started) / 1000).toFixed(1);
-  console.log(
-    `raylab render: wrote ${files.length === 1 ? files[0] : `${files.length} files in ${options.output}`} in ${seconds} s`,
-  );
+  const wrote = files.length === 1 ? files[0] : `${files.length} files in ${options.output}`;
+  console.log(`raylab render: wrote ${printable(wrote)} in ${seconds} s`);
   return 0;
 }
 
-/** A progress bar on a terminal (rewritten in place); nothing elsewhere. */
+/**
+ * A progress bar on a terminal (rewritten in place); nothing elsewhere. The counts come from
+ * the page (any URL's): whole numbers only, done within 0..total, else nothing is drawn.
+ */
 function bar(stream = process.stderr) {
   return (done, total) => {
     if (!stream.isTTY) return;
+    const counts = Number.isSafeInteger(done) && Number.isSafeInteger(total) && total > 0;
+    if (!counts || done < 0 || done > total) return;
     const width = 30;
     const filled = Math.round((done / total) * width);
     stream.write(
@@ -104,8 +112,9 @@ function bar(stream = process.stderr) {
 
 function runInit(dir, options) {
   const files = initProject(dir, { raylab: options.raylab });
+  const where = printable(dir);
   console.log(
-    `raylab init: wrote ${files.join(', ')} in ${dir}\n\nNext:\n  cd ${dir}\n  npm install && npm run dev\n  npm test`,
+    `raylab init: wrote ${files.join(', ')} in ${where}\n\nNext:\n  cd ${where}\n  npm install && npm run dev\n  npm test`,
   );
   return 0;
 }
@@ -123,7 +132,8 @@ function program() {
   const cli = new Command('raylab')
     .version(version)
     .description('raylab: screenshot tests and projects for WebGL scenes');
-  cli.exitOverride().configureOutput({ writeErr: (text) => process.stderr.write(text) });
+  // commander's errors quote the arguments: escaped, as everything printed that came from outside.
+  cli.exitOverride().configureOutput({ writeErr: (text) => process.stderr.write(printable(text, { lines: true })) });
   cli
     .command('test')
     .argument('[dir]', 'the folder to search for scenes', '.')
@@ -156,6 +166,7 @@ function program() {
       MAX_DIFF_SHARE,
     )
     .option('--goldens <dir>', 'where the goldens are (default: <dir>/goldens)')
+    .option('--no-transforms', "run no glslify.transform module a package.json names (they are the folder's code)")
     .addHelpText(
       'after',
       '\nExit code 0 when every scene passes, 1 when any fails, 2 on a usage error.\nExample: raylab test scenes --update',
@@ -189,6 +200,7 @@ function program() {
       1,
     )
     .option('--quality <preset>', "a gallery demo's quality preset (draft, balanced, high, reference)")
+    .option('--no-transforms', "run no glslify.transform module a package.json names (they are the folder's code)")
     .option('--frames <first:end>', 'the frames of a video or PNG sequence (default 0:2×fps)', parsed(frames))
     .option(
       '--fps <n>',
@@ -227,7 +239,7 @@ export async function main(argv = process.argv) {
   } catch (error) {
     if (error.code === 'commander.helpDisplayed' || error.code === 'commander.version') return 0;
     if (error.code?.startsWith('commander.')) return 2; // commander has said what was wrong
-    console.error(`raylab: ${error.message}`);
+    console.error(`raylab: ${printable(error.message, { lines: true })}`);
     return 2;
   }
 }

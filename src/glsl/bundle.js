@@ -10,7 +10,8 @@
  *
  * The marker, `#line` and tokenizer logic lives in core.js, which the in-page
  * editor's bundler (pageBundle.js) shares; this file adds the Node side:
- * glslify reading files from disk, and paths made relative to the project root.
+ * glslify reading files from disk, and paths made relative to the project root. The page
+ * bundler's caps (MAX_BUNDLE_MODULES, MAX_BUNDLE_CHARS) hold here too, counted the same way.
  */
 import fs from 'node:fs';
 import path from 'node:path';
@@ -19,6 +20,7 @@ import {
   FILES_COMMENT,
   GlslBundleError,
   addLineDirectives,
+  bundleCaps,
   createLineMarker,
   es300Tokenizer,
   explainBundleError,
@@ -28,7 +30,10 @@ export { FILES_COMMENT, GlslBundleError };
 
 const require = createRequire(import.meta.url);
 readGlslEs300();
-const glslify = require('glslify');
+// glslify's own two parts (glslify.compile is these two calls): the dependency walker, so that
+// a package's transforms can be refused, and the bundler.
+const glslifyDeps = require('glslify-deps/sync');
+const glslifyBundle = require('glslify-bundle');
 
 /**
  * Before glslify loads, the `glsl-tokenizer/string` its bundler requires is wrapped by
@@ -43,8 +48,10 @@ function readGlslEs300() {
 
 /**
  * @param {string} entryFile absolute path of the entry .glsl file
- * @param {{ root?: string, source?: string }} [options] root: paths are reported
- *   relative to it; source: the entry's text (defaults to reading entryFile)
+ * @param {{ root?: string, source?: string, packageTransforms?: boolean }} [options] root: paths
+ *   are reported relative to it; source: the entry's text (defaults to reading entryFile);
+ *   packageTransforms: false refuses a scene whose package.json names `glslify.transform`
+ *   modules instead of running them (they are code: a folder you do not trust)
  * @returns {{ code: string, files: string[] }} code: GLSL with #line directives;
  *   files: absolute paths of every file in the dependency tree, the entry first
  */
@@ -57,17 +64,33 @@ export function bundleGlsl(entryFile, options = {}) {
     path.basename(file).startsWith('__INLINE__'),
   );
   const names = () => files.map((file) => relative(root, file));
+  // glslify-deps runs the transform once per module it adds, before reading what that module
+  // requires: the caps are counted there, so a tree whose requires repeat is refused early.
+  const count = bundleCaps(entryFile);
+  const markAndCount = (file, source) => {
+    const marked = mark(file, source);
+    count(marked);
+    return marked;
+  };
 
   let bundled;
   try {
-    bundled = glslify.compile(entrySource, {
-      basedir: path.dirname(entryFile),
-      transform: [[mark, { global: true }]],
-    });
+    const depper = glslifyDeps({ cwd: path.dirname(entryFile) });
+    depper.transform(markAndCount, { global: true });
+    if (options.packageTransforms === false) depper.resolveTransform = refuseTransform;
+    bundled = glslifyBundle(depper.inline(entrySource, path.dirname(entryFile)));
   } catch (error) {
     throw explainBundleError(error, names(), texts);
   }
   return { code: addLineDirectives(bundled, names(), texts), files };
+}
+
+/** A package.json's transform, named by a string (a module to run), refused; our own functions pass. */
+function refuseTransform(transform) {
+  if (typeof transform === 'function') return transform;
+  throw new GlslBundleError(
+    `a package.json names the glslify transform ${transform}: not run (packageTransforms: false)`,
+  );
 }
 
 function relative(root, file) {

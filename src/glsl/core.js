@@ -8,6 +8,7 @@
  *
  * No Node or DOM APIs here: it runs in both.
  */
+import { MAX_BUNDLE_CHARS, MAX_BUNDLE_MODULES } from '../runtime/limits.js';
 
 /** Window event by which the Vite plugin's HMR code hands a rebuilt shader to open pages. */
 export const GLSL_UPDATE_EVENT = 'raylab:glsl-update';
@@ -111,6 +112,38 @@ export function createLineMarker(entryFile, entrySource, isEntry = (file) => fil
       .join('\n');
   };
   return { files, texts, mark };
+}
+
+/**
+ * The bundle's caps, counted as glslify-bundle will get the modules: each require is one
+ * module (glslify-deps adds a file again, its subtree too, each time it is required), each
+ * module's text (line markers included) adds to the characters gathered. `count(source)`
+ * takes one module, and throws, naming the cap, the moment either is passed: a tree whose
+ * requires repeat (a chain of files each requiring the next twice has 2^depth paths) is
+ * refused after reading at most MAX_BUNDLE_MODULES modules, not walked.
+ * @param {string} entryFile the bundle's entry, where the refusal is placed
+ * @returns {(source: string) => void}
+ */
+export function bundleCaps(entryFile) {
+  let modules = 0;
+  let gathered = 0;
+  return (source) => {
+    modules += 1;
+    gathered += source.length;
+    // glslify-bundle's work grows with the square of the requires, not only their text.
+    if (modules > MAX_BUNDLE_MODULES)
+      throw new GlslBundleError(
+        `the bundle requires more than ${MAX_BUNDLE_MODULES} modules (MAX_BUNDLE_MODULES); refused`,
+        entryFile,
+        null,
+      );
+    if (gathered > MAX_BUNDLE_CHARS)
+      throw new GlslBundleError(
+        `the bundle grows past ${MAX_BUNDLE_CHARS} characters (MAX_BUNDLE_CHARS: its requires repeat a large subtree); refused`,
+        entryFile,
+        null,
+      );
+  };
 }
 
 /**

@@ -3,7 +3,7 @@ import fs from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
 import puppeteer from 'puppeteer-core';
-import { CHROME_FLAGS, findChrome } from './chrome.js';
+import { chromeFlags, findChrome } from './chrome.js';
 
 /** The page a shared browser keeps open, so that closing every test's pages leaves it running. */
 export const KEEP_OPEN_URL = 'about:blank#raylab-keep';
@@ -25,7 +25,7 @@ export function findFirefox() {
 
 /**
  * Launches a browser for screenshot tests. Chromium runs headless on SwiftShader (software
- * WebGL 2, the same pixels on every machine). Firefox has no WebGL 2 when headless, so it
+ * WebGL 2, the same pixels on every machine), in its sandbox except as root (sandboxOff). Firefox has no WebGL 2 when headless, so it
  * runs headed on a display: $DISPLAY, else an Xvfb started here and stopped with it (WebGL 2
  * on Mesa llvmpipe; its pixels differ from SwiftShader's).
  * @param {{ browser?: 'chromium' | 'firefox', executablePath?: string }} [options]
@@ -33,7 +33,7 @@ export function findFirefox() {
  */
 export async function launch({ browser = 'chromium', executablePath } = {}) {
   if (browser === 'chromium' || browser === 'chrome')
-    return puppeteer.launch({ executablePath: executablePath ?? findChrome(), headless: true, args: CHROME_FLAGS });
+    return puppeteer.launch({ executablePath: executablePath ?? findChrome(), headless: true, args: chromeFlags() });
   if (browser !== 'firefox') throw new Error(`no browser "${browser}": want chromium or firefox`);
   const display = process.env.DISPLAY ? null : await startXvfb();
   try {

@@ -3,8 +3,7 @@ import os from 'node:os';
 import path from 'node:path';
 
 /** Flags for headless Chromium on SwiftShader (software WebGL 2), with no network chatter. */
-export const CHROME_FLAGS = [
-  '--no-sandbox',
+const SWIFTSHADER_FLAGS = [
   '--use-angle=swiftshader',
   '--enable-unsafe-swiftshader',
   '--disable-background-networking',
@@ -15,6 +14,25 @@ export const CHROME_FLAGS = [
   '--force-device-scale-factor=1',
   '--hide-scrollbars',
 ];
+
+/**
+ * Whether Chromium must run without its sandbox: as root (it refuses to start sandboxed
+ * there), or when RAYLAB_NO_SANDBOX is set (a container without user namespaces). Anywhere
+ * else the sandbox stays on: `raylab render` opens any URL it is given.
+ * @param {{ uid?: number, env?: Record<string, string|undefined> }} [machine] this process's by default
+ */
+export function sandboxOff({ uid = process.getuid?.(), env = process.env } = {}) {
+  const asked = env.RAYLAB_NO_SANDBOX !== undefined && !['', '0', 'false'].includes(env.RAYLAB_NO_SANDBOX);
+  return uid === 0 || asked;
+}
+
+/** The flags for headless Chromium on SwiftShader, `--no-sandbox` first where sandboxOff(machine) says so. */
+export function chromeFlags(machine) {
+  return [...(sandboxOff(machine) ? ['--no-sandbox'] : []), ...SWIFTSHADER_FLAGS];
+}
+
+/** The flags launch() gives Chromium in this process (`--no-sandbox` only as root or when asked: sandboxOff). */
+export const CHROME_FLAGS = chromeFlags();
 
 export const NO_CHROME_HELP =
   'No Chromium found: install one (Debian/Ubuntu: apt-get install -y chromium) or set CHROME_PATH to a Chrome/Chromium binary.';

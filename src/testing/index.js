@@ -3,7 +3,7 @@
  * Launch a browser (Chromium on SwiftShader, or Firefox on Mesa), serve a folder or a Vite
  * project, capture a page or a scene under the capture contract, compare with a golden.
  */
-export { findChrome, CHROME_FLAGS, NO_CHROME_HELP } from './chrome.js';
+export { chromeFlags, findChrome, CHROME_FLAGS, NO_CHROME_HELP, sandboxOff } from './chrome.js';
 export { findFirefox, launch, launchBrowser } from './browser.js';
 export { capturePage, lumaSpread, screenshotScene } from './capture.js';
 export { compareImages, matchGolden, MAX_DIFF_SHARE, PIXEL_THRESHOLD } from './compare.js';

@@ -42,13 +42,17 @@ export async function closeHostPage() {
  * A scene as the element takes it: a `.glsl` file (bundled with raylab/glslify, which reads
  * GLSL ES 3.00, so chunks with uvec3 and 1u work), a Shadertoy export (`.json`), or
  * `{ glsl }` / `{ shadertoy, media }` (or `{ program, media }`) given directly.
+ * Bundling runs the `glslify.transform` modules that package.json files name, as glslify
+ * does: code from the folder. `packageTransforms: false` asks the bundler to skip them.
  * @returns {{ glsl?: string, program?: object, media?: object }}
  */
-export function readScene(scene, { root, media } = {}) {
+export function readScene(scene, { root, media, packageTransforms } = {}) {
   if (typeof scene !== 'string') return scene.shadertoy ? { program: scene.shadertoy, media: scene.media } : scene;
   if (scene.endsWith('.json')) return readShadertoy(scene, media);
   const file = path.resolve(scene);
-  return { glsl: bundleGlsl(file, { root: root ?? path.dirname(file) }).code };
+  const options = { root: root ?? path.dirname(file) };
+  if (packageTransforms === false) options.packageTransforms = false;
+  return { glsl: bundleGlsl(file, options).code };
 }
 
 /**

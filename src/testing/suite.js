@@ -51,7 +51,10 @@ export function goldenFor(dir, scene, goldens = path.join(dir, 'goldens')) {
  * missing golden is written ('new') unless `ci`, where it fails; `update` rewrites all.
  * @param {{ update?: boolean, ci?: boolean, size?: number[], time?: number, frame?: number|null,
  *   browser?: 'chromium'|'firefox', threshold?: number, maxShare?: number, goldens?: string,
- *   onProgress?: (done: number, total: number, scene: string) => void }} [options]
+ *   packageTransforms?: boolean, onProgress?: (done: number, total: number, scene: string) => void }} [options]
+ *   packageTransforms: false skips the `glslify.transform` modules package.json files name
+ *   (code glslify runs); a golden or `__output__` image that is a link out of `dir` (or out
+ *   of `goldens`) fails its scene instead of being followed
  * @returns {Promise<{ rows: { scene: string, status: string, share: number|null, ms: number, message: string }[], ok: boolean }>}
  *   share: of the pixels differing from the golden; null when the scene did not render
  */
@@ -80,22 +83,36 @@ async function testOne(browser, root, scene, options) {
   const ms = () => Math.round(performance.now() - started);
   let shot;
   try {
-    shot = await captureScene(browser, scene, { root, size: options.size, time: options.time, frame: options.frame });
+    shot = await captureScene(browser, scene, {
+      root,
+      size: options.size,
+      time: options.time,
+      frame: options.frame,
+      packageTransforms: options.packageTransforms,
+    });
   } catch (error) {
     return { status: 'error', share: null, ms: ms(), message: error.message.split('\n')[0] };
   }
   const where = (e) => (e.file ? `${e.file}${e.line ? `:${e.line}` : ''}: ` : '');
   const problems = [...shot.ready.errors.map((e) => `${where(e)}${e.message}`), ...shot.problems];
   if (problems.length) return { status: 'error', share: null, ms: ms(), message: problems[0].split('\n')[0] };
-  const golden = goldenFor(root, scene, options.goldens && path.resolve(options.goldens));
+  const goldens = options.goldens && path.resolve(options.goldens);
+  const golden = goldenFor(root, scene, goldens);
   const relative = path.dirname(path.relative(root, scene));
-  const result = matchGolden(shot.png, golden, {
-    update: options.update,
-    writeMissing: !options.ci,
-    threshold: options.threshold,
-    maxShare: options.maxShare,
-    outputDir: path.join(root, '__output__', relative),
-  });
+  let result;
+  try {
+    result = matchGolden(shot.png, golden, {
+      update: options.update,
+      writeMissing: !options.ci,
+      threshold: options.threshold,
+      maxShare: options.maxShare,
+      outputDir: path.join(root, '__output__', relative),
+      // A golden or __output__ that is a link out of the folder (or out of --goldens) is not followed.
+      within: goldens ? [root, goldens] : root,
+    });
+  } catch (error) {
+    return { status: 'error', share: null, ms: ms(), message: error.message.split('\n')[0] };
+  }
   const message = result.output ? `see ${path.relative(process.cwd(), result.output) || '.'}` : '';
   return { status: result.status, share: result.share, ms: ms(), message };
 }

@@ -1,4 +1,4 @@
-import { execFileSync } from 'node:child_process';
+import { execFileSync, spawnSync } from 'node:child_process';
 import fs from 'node:fs';
 import path from 'node:path';
 import { createRequire } from 'node:module';
@@ -174,4 +174,36 @@ describe('the package', () => {
       await new Promise((resolve) => server.httpServer.close(() => resolve()));
     }
   });
+});
+
+describe("the package's raylab test, on a folder from anyone", () => {
+  it('follows no golden link out of the folder and prints no control character raw', () => {
+    const dir = path.join(tmp, 'hostile');
+    const outside = path.join(tmp, 'outside');
+    fs.mkdirSync(path.join(dir, 'goldens'), { recursive: true });
+    fs.mkdirSync(outside, { recursive: true });
+    const scene = 'void mainImage(out vec4 c, in vec2 p) { c = vec4(p / iResolution.xy, 0.5, 1.0); }\n';
+    fs.writeFileSync(path.join(dir, 'evil\x1b]52;c;aGk=\x07.glsl'), scene);
+    fs.writeFileSync(path.join(dir, 'linked.glsl'), scene);
+    fs.symlinkSync(path.join(outside, 'made.png'), path.join(dir, 'goldens/linked.png'));
+    fs.writeFileSync(
+      path.join(dir, 'broken.json'),
+      JSON.stringify({ Error: '\x1b]52;c;aGk=\x07\x1b[2Jgone', renderpass: [] }),
+    );
+    const bin = path.join(appDir, 'node_modules/raylab/bin/raylab.js');
+    const run = spawnSync(process.execPath, [bin, 'test', dir], {
+      cwd: appDir,
+      encoding: 'utf8',
+      env: { ...process.env, CI: '' },
+      timeout: 110_000,
+    });
+    const printed = run.stdout + run.stderr;
+    expect(run.status, printed).toBe(1);
+    // eslint-disable-next-line no-control-regex -- looking for control characters
+    expect(printed.match(/[\x00-\x09\x0b-\x1f\x7f-\x9f]/), printed).toBeNull();
+    expect(printed).toMatch(/evil\\x1b\]52;c;aGk=\\x07\.glsl +new/);
+    expect(printed).toMatch(/broken\.json +error .*\\x1b\]52;c;aGk=\\x07\\x1b\[2Jgone/);
+    expect(printed).toMatch(/linked\.glsl +error .*refused: the golden/);
+    expect(fs.existsSync(path.join(outside, 'made.png'))).toBe(false);
+  }, 120_000);
 });
