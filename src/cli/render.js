@@ -144,6 +144,13 @@ function fileWriter(fileOf, onChunk) {
     closeAll() {
       for (const k of [...open.keys()]) this.close(k);
     },
+    /** Closes and removes the files still open: cut short, they are no files. @returns {string[]} the others */
+    dropOpen() {
+      const cut = [...open.values()].map((out) => out.file);
+      this.closeAll();
+      for (const file of cut) fs.rmSync(file, { force: true });
+      return written.filter((file) => !cut.includes(file));
+    },
   };
 }
 
@@ -195,9 +202,9 @@ export async function render(target, options) {
     await page.evaluate(exportInPage, { kind: sink.kind, options: settings, chunkBytes });
     return files.written;
   } catch (error) {
-    // A video or a still cut short is no file; a sequence's frames written so far are.
-    files.closeAll();
-    if (sink.kind !== 'sequence') for (const file of files.written) fs.rmSync(file, { force: true });
+    // A video or a still cut short is no file; a sequence's frames finished so far are, the one cut short is not.
+    const finished = files.dropOpen();
+    if (sink.kind !== 'sequence') for (const file of finished) fs.rmSync(file, { force: true });
     throw error;
   } finally {
     files.closeAll();

@@ -25,6 +25,7 @@ import {
   es300Tokenizer,
   explainBundleError,
 } from './core.js';
+import { MAX_BUNDLE_CHARS } from '../runtime/limits.js';
 
 export { FILES_COMMENT, GlslBundleError };
 
@@ -75,7 +76,7 @@ export function bundleGlsl(entryFile, options = {}) {
 
   let bundled;
   try {
-    const depper = glslifyDeps({ cwd: path.dirname(entryFile) });
+    const depper = glslifyDeps({ cwd: path.dirname(entryFile), readFileSync: (file) => readCapped(file, entryFile) });
     depper.transform(markAndCount, { global: true });
     if (options.packageTransforms === false) depper.resolveTransform = refuseTransform;
     bundled = glslifyBundle(depper.inline(entrySource, path.dirname(entryFile)));
@@ -83,6 +84,23 @@ export function bundleGlsl(entryFile, options = {}) {
     throw explainBundleError(error, names(), texts);
   }
   return { code: addLineDirectives(bundled, names(), texts), files };
+}
+
+/**
+ * A file glslify reads (a module, a package.json), refused before it is read when it is no
+ * regular file or is larger than the whole bundle may be (MAX_BUNDLE_CHARS, at most 4 bytes a
+ * character): the caps are counted after a read, and a read must not be the cost.
+ */
+function readCapped(file, entryFile) {
+  const stat = fs.statSync(file);
+  if (!stat.isFile()) throw new GlslBundleError(`${file} is not a file`, entryFile, null);
+  if (stat.size > 4 * MAX_BUNDLE_CHARS)
+    throw new GlslBundleError(
+      `${file} is ${stat.size} bytes, past what the bundle may hold (MAX_BUNDLE_CHARS, ${MAX_BUNDLE_CHARS} characters); refused`,
+      entryFile,
+      null,
+    );
+  return fs.readFileSync(file, 'utf8');
 }
 
 /** A package.json's transform, named by a string (a module to run), refused; our own functions pass. */

@@ -161,12 +161,13 @@ export class Exporter {
 
   /**
    * Draws the prepass parts for this export, under its frozen clock: each part's twin (targets
-   * of the export's own, `twin()`), or the part itself once per still where it has none.
+   * of the export's own, `twin()`), or, where it has none, the part itself before every tile
+   * (the page may have drawn its own frame into the part's targets in between).
    */
   drawPrepasses(frame) {
     this.prepasses ??= this.stage.parts
       .filter((p) => p.prepass)
-      .map((p) => p.twin() ?? { draw: (f) => f.changed && p.draw(f), dispose() {} });
+      .map((p) => p.twin() ?? { draw: (f) => p.draw(f), dispose() {} }); // shared targets: drawn again each tile
     for (const prepass of this.prepasses) prepass.draw(frame);
   }
 

@@ -331,6 +331,7 @@ export class Stage {
     if (!this.pass.material) return;
     const { width, height } = this.canvas;
     const frame = { renderer: this.renderer, width, height, frozen: this.clock.frozen, changed };
+    if (changed) for (const part of this.parts) part.reset();
     for (const part of this.parts) if (part.draw(frame)) return;
     this.pass.draw(this.renderer, null);
   }

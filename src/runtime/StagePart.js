@@ -63,13 +63,13 @@ export class StagePart {
 
   /**
    * A prepass's copy with targets of its own, for an export that steps it frame by frame
-   * without disturbing the page's; null: an export draws the part itself, once per still.
+   * without disturbing the page's; null: an export draws the part itself before every tile.
    */
   twin() {
     return null;
   }
 
-  /** Forgets what it gathered (the scene changed). */
+  /** Forgets what it gathered: called on a frame drawn for a change, before any part draws. */
   reset() {}
 
   /** After a lost context: its programs and targets are gone. */

@@ -26,7 +26,8 @@ export function realTarget(file) {
       // missing (or under a file): its parent is looked at next
     }
     if (stat?.isSymbolicLink()) {
-      current = path.resolve(path.dirname(current), fs.readlinkSync(current));
+      // As the system resolves it: from the link's real folder (which exists: lstat found the link).
+      current = path.resolve(fs.realpathSync(path.dirname(current)), fs.readlinkSync(current));
       links++;
     } else if (path.dirname(current) === current) {
       return path.join(current, ...missing);

@@ -33,6 +33,7 @@ const PROBE = `(overrides, index) => {
     : (frame) => (calls.push(['draw', frame.width, frame.height, frame.frozen]), false);
   Object.defineProperty(part, 'draw', { value: draw });
   Object.defineProperty(part, 'dispose', { value: () => calls.push(['dispose']) });
+  Object.defineProperty(part, 'reset', { value: () => calls.push(['reset']) });
   stage.addPart(part, index);
   return part;
 }`;
@@ -65,7 +66,7 @@ const pixel = `(stage) => {
 describe('a part added to a Stage', () => {
   it('is drawn each frame with the frame, before the scene, and the scene still draws', async () => {
     const result = await withProbe({}, `(stage, part) => ({ calls: part.calls, pixel: (${pixel})(stage) })`);
-    expect(result.calls[0]).toEqual(['draw', 64, 32, true]);
+    expect(result.calls.find(([name]) => name === 'draw')).toEqual(['draw', 64, 32, true]);
     // The empty scene's colour at pixel (1, 1): (1.5 / 64, 1.5 / 32, 0.5) in 8 bits, to a unit.
     const expected = [(1.5 / 64) * 255, (1.5 / 32) * 255, 0.5 * 255, 255];
     result.pixel.forEach((v, i) => expect(Math.abs(v - expected[i])).toBeLessThanOrEqual(1));
@@ -108,6 +109,36 @@ describe('a part added to a Stage', () => {
       samples: 3,
       converging: true,
     });
+  });
+
+  it('is reset on a frame drawn for a change, before it draws; not on a frame asked for', async () => {
+    const calls = await withProbe(
+      {},
+      `async (stage, part) => {
+        part.calls.length = 0;
+        await stage.nextFrame();
+        const asked = [...part.calls];
+        part.calls.length = 0;
+        stage.invalidate();
+        await stage.nextFrame();
+        return { asked, changed: part.calls };
+      }`,
+    );
+    expect(calls.asked.map(([name]) => name)).toEqual(['draw']);
+    expect(calls.changed.map(([name]) => name)).toEqual(['reset', 'draw']);
+  });
+
+  it('that draws before the pass, with no twin, is drawn by an export before each tile at the export size', async () => {
+    const draws = await withProbe(
+      { prepass: true },
+      `async (stage, part) => {
+        part.calls.length = 0;
+        const { snapshot } = await window.raylab.exporter();
+        await snapshot(stage, { width: 96, height: 40, tile: 32 });
+        return part.calls.filter(([name, width]) => name === 'draw' && width === 96).length;
+      }`,
+    );
+    expect(draws).toBe(6); // 3 × 2 tiles of 32
   });
 
   it('is disposed with the stage, and onDraw listeners stop once off', async () => {

@@ -55,6 +55,17 @@ function nodeAnswer(entry) {
 }
 
 describe('the Node bundler keeps MAX_BUNDLE_MODULES and MAX_BUNDLE_CHARS', () => {
+  it('refuses a required file larger than the bundle may be before reading it', () => {
+    fs.mkdirSync(path.join(dir, 'huge'), { recursive: true });
+    fs.writeFileSync(path.join(dir, 'huge/big.glsl'), '');
+    fs.truncateSync(path.join(dir, 'huge/big.glsl'), 64 * 1024 * 1024); // 64 MiB, sparse: quick to make
+    const scene = (file) => `#pragma glslify: f = require('./${file}')\nvoid main() {}\n`;
+    fs.writeFileSync(path.join(dir, 'huge/a.glsl'), scene('big.glsl'));
+    const big = nodeAnswer('huge/a.glsl');
+    expect(big.answer).toMatch(/big\.glsl is 67108864 bytes, past what the bundle may hold \(MAX_BUNDLE_CHARS/);
+    expect(big.ms).toBeLessThan(1000);
+  });
+
   it('refuses a depth-30 chain (2^31 modules walked in full) at once, naming the cap', () => {
     chain('deep', 30);
     const { answer, ms } = nodeAnswer('deep/c0.glsl');

@@ -38,6 +38,8 @@ describe('resolvePath: a media base is a boundary, and only http(s), blob: and d
     ['/media/../../x.png', BASE, { error: `"/media/../../x.png" leaves the media base ${BASE}` }],
     ['/%2e%2e/%2E%2e/x.png', BASE, { error: expect.stringMatching(/leaves the media base/) }],
     ['/..\\..\\x.png', BASE, { error: expect.stringMatching(/leaves the media base/) }],
+    ['/..%2fsecret.png', BASE, { error: '"/..%2fsecret.png" has an encoded slash, which no media path needs' }],
+    ['/media%5C..%5Cx.png', BASE, { error: expect.stringMatching(/has an encoded slash/) }],
     ['/media/a/x.png', 'http://[', { error: 'media="http://[" is not a URL' }],
     ['/media/a/x.png', 'javascript:alert(1)', { error: 'media="javascript:alert(1)" is not an http(s) URL' }],
     ['./noise.png', null, 'https://site.example/gallery/noise.png'],

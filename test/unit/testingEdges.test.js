@@ -95,6 +95,22 @@ describe('matchGolden({ within }): no link out of the folder is followed', () =>
     expect(fs.existsSync(path.join(project, 'real-goldens/a.png'))).toBe(true);
   });
 
+  // The system resolves a link's relative target from its folder's real path: through a folder
+  // link, '..' climbs from where that link points, not from where it is written.
+  it('resolves a relative link as the system does, under a folder that is itself a link', () => {
+    const { project, outside } = layout('relative', ({ project, link }) => {
+      fs.mkdirSync(path.join(project, 'goldens/x/y'), { recursive: true });
+      fs.mkdirSync(path.join(project, 'g'));
+      link('../../../g', 'goldens/x/y/z'); // goldens/x/y/z → project/g, inside
+      // From project/g, three folders up is the test's own folder, and outside/ beside the project.
+      link('../../outside/evil.png', 'g/s.png');
+    });
+    const golden = path.join(project, 'goldens/x/y/z/s.png');
+    expect(realTarget(golden)).toBe(path.join(fs.realpathSync(outside), 'evil.png'));
+    expect(() => matchGolden(png(7), golden, { writeMissing: true, within: project })).toThrow(/refused/);
+    expect(fs.existsSync(path.join(outside, 'evil.png'))).toBe(false);
+  });
+
   it('calls a loop of links a loop', () => {
     const { project } = layout('loop', ({ link }) => {
       link('b.png', 'goldens/a.png');

@@ -27,7 +27,8 @@ async function load(path, where) {
   const entry = Object.hasOwn(where.media ?? {}, path) ? where.media[path] : null;
   if (Array.isArray(entry)) {
     if (entry.length !== 6) throw new Error(`a cubemap wants 6 faces, not ${entry.length}`);
-    return cube(await Promise.all(entry.map((face) => faceOf(face, where.signal))));
+    const sources = entry.map((face) => (typeof face === 'string' ? mediaUrl(face) : face)); // all checked before any is fetched
+    return cube(await Promise.all(sources.map((source) => faceOf(source, where.signal))));
   }
   const first = await faceOf(resolvePath(path, where), where.signal);
   const [width, height] = sizeOf(first);

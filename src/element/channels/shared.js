@@ -37,6 +37,8 @@ function allowed(url, path) {
 
 /** A Shadertoy path (`/media/a/….png`) inside the `media` base URL: one that would leave it is refused. */
 function inBase(path, base) {
+  // A server that decodes %2F before routing would walk out of the base: no encoded slash is a path here.
+  if (/%2f|%5c/i.test(path)) throw new Error(`${quote(path)} has an encoded slash, which no media path needs`);
   const root = parseUrl(base, document.baseURI, `media=${quote(base)}`);
   if (root.protocol !== 'http:' && root.protocol !== 'https:')
     throw new Error(`media=${quote(base)} is not an http(s) URL`);
