@@ -8,6 +8,7 @@ import { MAX_SCENE_SOURCE_CHARS, MAX_SHADERTOY_JSON_CHARS } from '../runtime/lim
 import { loadDemo } from './demoLoader.js';
 import { looksLikeShadertoy, wrapSource } from './shadertoy.js';
 import { markupPasses, parseShadertoyJson } from './shadertoyPasses.js';
+import { unboundChannelWarnings } from './sampledChannels.js';
 import { imageSource } from './shadertoyProgram.js';
 import { loadInputs } from './shadertoyMedia.js';
 import { LEAST_3D_SIDE } from './shadertoyVolume.js';
@@ -51,6 +52,10 @@ export async function resolveScene(element) {
   // three writes `#version 300 es`; the author's line goes, the line count stays.
   source = source.replace(/^(\s*)#version[^\n]*/, '$1');
   const shadertoy = modeAttr === null ? looksLikeShadertoy(source) : modeAttr === 'shadertoy';
+  // One Shadertoy source has no inputs: each channel it samples reads black.
+  if (shadertoy)
+    for (const warning of unboundChannelWarnings([{ name: 'Image', code: source, channels: [] }]))
+      console.warn(`raylab-scene: ${warning}`);
   // A source that declares its own output (`out vec4 fragColor;`) compiles as plain GLSL
   // ES 3.00; otherwise three maps gl_FragColor to one.
   const ownOutput = !shadertoy && OWN_OUTPUT.test(source);
@@ -72,7 +77,11 @@ async function shadertoyProgram(element) {
     if (!response.ok) throw new Error(`could not load ${name}: HTTP ${response.status}`);
     return parseShadertoyJson(await readCapped(response, name, MAX_SHADERTOY_JSON_CHARS));
   }
-  const scripts = [...element.querySelectorAll('script[type="x-shader/x-fragment"][data-pass]')];
+  const all = [...element.querySelectorAll('script[type="x-shader/x-fragment"]')];
+  let scripts = all.filter((s) => 'pass' in s.dataset);
+  // A lone pasted Image tab may name its inputs (data-channelN) without data-pass.
+  if (scripts.length === 0 && all.length === 1 && Object.keys(all[0].dataset).some((k) => /^channel\d+$/.test(k)))
+    scripts = all;
   if (scripts.length === 0 || element.hasAttribute('demo') || element.hasAttribute('src')) return null;
   return markupPasses(scripts.map((s) => ({ pass: s.dataset.pass, code: s.textContent, dataset: { ...s.dataset } })));
 }

@@ -1,7 +1,7 @@
 import { MAX_MEDIA_LOAD_MS } from '../runtime/limits.js';
 import { channelKind } from './channels/index.js';
 import { Keyboard } from './channels/keyboard.js';
-import { applySampler, checker, quote } from './channels/shared.js';
+import { applySampler, checker, fileGiven, quote } from './channels/shared.js';
 import { VideoClock } from './shadertoyVideo.js';
 
 /**
@@ -46,11 +46,22 @@ function withDeadline(start) {
   });
 }
 
-/** `{ value }` once loaded, or `{ error }`: a failed load is the placeholder, with the reason in its warning. */
+/**
+ * `{ value }` once loaded, or `{ error }`: a failed load is the placeholder, with the reason in
+ * its warning. A path Shadertoy fills with noise is its kind's stand-in where no file is given
+ * for it, silently, or where the file fails (`{ value, standIn: error }`, warned of).
+ */
 function load({ kind, path }, where) {
-  return withDeadline((signal) => channelKind(kind).load(path, { ...where, signal })).then(
+  const { load: read, standIn } = channelKind(kind);
+  const fallback = () => standIn?.(path) ?? null;
+  const value = fileGiven(path, where) ? null : fallback();
+  if (value) return Promise.resolve({ value });
+  return withDeadline((signal) => read(path, { ...where, signal })).then(
     (value) => ({ value }),
-    (error) => ({ error }),
+    (error) => {
+      const value = fallback();
+      return value ? { value, standIn: error } : { error };
+    },
   );
 }
 
@@ -69,7 +80,7 @@ export async function loadInputs(program, { media, base, warn, maxSide3D }) {
   const videos = new VideoClock();
   const textures = [keyboard.texture];
   const own = (texture) => (textures.push(texture), texture); // disposed with the program
-  const context = { keyboard, videos, own };
+  const context = { keyboard, videos, own, warn, warned: new Set() };
   let disposed = false;
   const release = (channel, { value }) => value && channelKind(channel.kind).dispose?.(value);
   const dispose = () => {
@@ -93,9 +104,11 @@ export async function loadInputs(program, { media, base, warn, maxSide3D }) {
   }
   const texture = (channel, name) => {
     const kind = channelKind(channel.kind);
-    if (kind?.live) return kind.live(context);
-    const [, { value, error } = {}] = loaded.get(inputKey(channel)) ?? [];
+    if (kind?.live) return kind.live(context, name);
+    const [, { value, error, standIn } = {}] = loaded.get(inputKey(channel)) ?? [];
     if (!value) return missing(channel, kind, name, warn, own, error);
+    if (standIn)
+      warn(`${name}: ${quote(channel.path)} could not be loaded (${standIn.message}); showing a seeded noise stand-in`);
     return (kind.bind ?? bindCopy)(value, channel.sampler, context);
   };
   return { texture, keyboard, videos, dispose };

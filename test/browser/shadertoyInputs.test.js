@@ -1,3 +1,4 @@
+import { PNG } from 'pngjs';
 import { describe, expect, inject, it } from 'vitest';
 import { useBrowser } from '../helpers/useBrowser.js';
 import { MAX_MEDIA_LOAD_MS } from '../../src/runtime/limits.js';
@@ -150,6 +151,132 @@ describe('Shadertoy inputs: names and URLs', () => {
     expect(schemes.pixels.slice(0, 2)).toEqual([MAGENTA, MAGENTA]);
     expect(couldNotLoad(log, 'javascript:alert(1)', /is a javascript: URL/)).toHaveLength(1);
     expect(couldNotLoad(log, 'file:///etc/passwd', /is a file: URL/)).toHaveLength(1);
+    await page.close();
+  });
+});
+
+describe('Shadertoy inputs: sound', () => {
+  it('music, musicstream and mic give silence (512×2 zeros) and one warning a kind; a webcam is the placeholder', async () => {
+    const { page, log } = await openElements();
+    const code = `void mainImage(out vec4 c, in vec2 f) {
+      bool sized = iChannelResolution[0].xy == vec2(512.0, 2.0) && iChannelResolution[1].xy == vec2(512.0, 2.0)
+        && iChannelResolution[2].xy == vec2(512.0, 2.0);
+      int x = int(f.x);
+      c = x == 0 ? texelFetch(iChannel0, ivec2(1, 0), 0) + texelFetch(iChannel1, ivec2(511, 1), 0)
+        : x == 1 ? texelFetch(iChannel2, ivec2(3, 1), 0)
+        : x == 2 ? vec4(sized ? 1.0 : 0.0, 0.0, 0.0, 1.0)
+        : texelFetch(iChannel3, ivec2(1, 0), 0);
+    }`;
+    const input = (ctype, channel) => ({ id: channel + 1, ctype, channel, src: `/media/a/${ctype}.mp3` });
+    const inputs = [input('music', 0), input('musicstream', 1), input('mic', 2), input('webcam', 3)];
+    const json = { renderpass: [{ type: 'image', name: 'Image', code, inputs }] };
+    const got = await page.evaluate((json) => window.mount({ shadertoy: json }), json);
+    expect(got.errors).toEqual([]);
+    expect(got.pixels).toEqual([[0, 0, 0], [0, 0, 0], [255, 0, 0], MAGENTA]);
+    const silent = log.warnings.filter((w) => /gives silence: no audio input here/.test(w));
+    expect(silent).toEqual([
+      'raylab-scene: Image iChannel0: music gives silence: no audio input here',
+      'raylab-scene: Image iChannel2: mic gives silence: no audio input here',
+    ]);
+    expect(log.warnings.filter((w) => /placeholder/.test(w))).toHaveLength(1); // the webcam's
+    // Markup names them bare.
+    const markup = {
+      code: 'void mainImage(out vec4 c, in vec2 f) { c = texelFetch(iChannel0, ivec2(0), 0) + vec4(0, 0, 0.5, 1); }',
+    };
+    for (const name of ['music', 'musicstream', 'mic']) {
+      const bare = await page.evaluate((pass) => window.mount({ passes: [pass] }), { ...markup, channels: [name] });
+      expect(bare.errors).toEqual([]);
+      expect(bare.pixels[0]).toEqual([0, 0, 128]);
+    }
+    expect(log.pageErrors).toEqual([]);
+    await page.close();
+  });
+});
+
+describe('Shadertoy inputs: channels with nothing bound', () => {
+  it('a pasted Image tab that samples a channel it has no input for warns; data-channel0 on it binds one', async () => {
+    const { page, log } = await openElements();
+    const code = 'void mainImage(out vec4 c, in vec2 f) { c = texelFetch(iChannel0, ivec2(0), 0); } // iChannel1';
+    const got = await page.evaluate(async (code) => {
+      const red = Object.assign(document.createElement('canvas'), { width: 1, height: 1 });
+      const context = red.getContext('2d');
+      context.fillStyle = '#f00';
+      context.fillRect(0, 0, 1, 1);
+      const show = async (attributes) => {
+        const holder = document.createElement('div');
+        holder.innerHTML = `<raylab-scene time="0" style="width:2px;height:1px"><script type="x-shader/x-fragment" ${attributes}></script></raylab-scene>`;
+        const scene = holder.firstElementChild;
+        scene.querySelector('script').textContent = code;
+        document.body.append(holder);
+        const { errors } = await scene.ready;
+        const canvas = scene.shadowRoot.querySelector('canvas');
+        const pixel = Array.from(canvas.getContext('2d').getImageData(0, 0, 1, 1).data.slice(0, 3));
+        holder.remove();
+        return { errors: errors.map((e) => e.message), pixel };
+      };
+      return { bare: await show(''), bound: await show(`data-channel0="texture:${red.toDataURL()}"`) };
+    }, code);
+    expect(got.bare).toEqual({ errors: [], pixel: [0, 0, 0] });
+    expect(got.bound).toEqual({ errors: [], pixel: [255, 0, 0] });
+    const unbound = log.warnings.filter((w) => /is sampled but has no input/.test(w));
+    expect(unbound).toEqual([
+      'raylab-scene: Image: iChannel0 is sampled but has no input (give data-channel0, or use the JSON export)',
+    ]);
+    expect(log.pageErrors).toEqual([]);
+    await page.close();
+  });
+});
+
+describe('Shadertoy inputs: the noise textures from a media base', () => {
+  it('reads Shadertoy’s noise texture and volume from a media base that has them; a stand-in, warned of, where it fails', async () => {
+    const NOISE_64 = '/media/a/0a40562379b63dfb89227e6d172f39fdce9022cba76623f1054a2c83d6c0ba5d.png';
+    const NOISE_256 = '/media/a/0c7bf5fe9462d5bffbd11126e82908e39be3ce56220d900f633d58fb432e56f5.png';
+    const NOISE_3D = '/media/a/27012b4eadd0c3ce12498b867058e4f717ce79e10a99568cca461682d84a4b04.bin';
+    const png = new PNG({ width: 2, height: 2 });
+    for (let i = 0; i < 4; i++) png.data.set([10, 20, 30, 255], i * 4);
+    const bin = Buffer.alloc(20 + 8); // a 2×2×2 one-byte volume, each texel 77
+    [0x4d495458, 2, 2, 2].forEach((n, i) => bin.writeUInt32LE(n, i * 4));
+    bin.writeUInt8(1, 16);
+    bin.fill(77, 20);
+    const files = { [NOISE_64]: [PNG.sync.write(png), 'image/png'], [NOISE_3D]: [bin, 'application/octet-stream'] };
+    const requests = [];
+    const { page, log } = await openElements();
+    await page.setRequestInterception(true);
+    page.on('request', (request) => {
+      const url = new URL(request.url());
+      if (url.host !== 'media.example') return request.continue();
+      const path = url.pathname.slice('/st'.length);
+      requests.push(path);
+      const file = files[path];
+      const headers = { 'access-control-allow-origin': '*' };
+      if (file) request.respond({ status: 200, contentType: file[1], headers, body: file[0] });
+      else request.respond({ status: 404, headers, body: 'no' });
+    });
+    const code = `void mainImage(out vec4 c, in vec2 f) {
+      int x = int(f.x);
+      c = x == 0 ? texelFetch(iChannel0, ivec2(1, 0), 0)
+        : x == 1 ? vec4(texelFetch(iChannel1, ivec2(5, 3), 0).r)
+        : x == 2 ? vec4(texture(iChannel2, vec3(0.5)).r)
+        : vec4(iChannelResolution[0].x / 255.0, iChannelResolution[1].x / 1023.0, iChannelResolution[2].z / 255.0, 1.0);
+    }`;
+    const pass = { code, channels: [`texture:${NOISE_64}`, `texture:${NOISE_256}`, `volume:${NOISE_3D}`] };
+    const mount = (attributes) =>
+      page.evaluate((pass, attributes) => window.mount({ passes: [pass], attributes }), pass, attributes);
+    const bare = await mount('');
+    expect(requests).toEqual([]); // no base: the stand-ins, fetching nothing
+    expect(log.warnings).toEqual([]);
+    const based = await mount('media="https://media.example/st/"');
+    expect(bare.errors).toEqual([]);
+    expect(based.errors).toEqual([]);
+    expect(requests.sort()).toEqual([NOISE_64, NOISE_256, NOISE_3D].sort());
+    expect(based.pixels[0]).toEqual([10, 20, 30]); // the base's file, not the stand-in
+    expect(based.pixels[2]).toEqual([77, 77, 77]);
+    expect(based.pixels[3]).toEqual([2, 64, 2]);
+    expect(bare.pixels[3]).toEqual([64, 64, 32]);
+    expect(based.pixels[1]).toEqual(bare.pixels[1]); // the 404: the stand-in again
+    expect(log.warnings).toEqual([
+      `raylab-scene: Image iChannel1: "${NOISE_256}" could not be loaded (the image did not load); showing a seeded noise stand-in`,
+    ]);
     await page.close();
   });
 });

@@ -22,6 +22,7 @@ const SAMPLER_TYPES = ['sampler2D', 'samplerCube', 'sampler3D'];
 const NOT_KINDS = ['__proto__', 'constructor', 'toString', 'hasOwnProperty', 'valueOf', 'unknown', 'Texture', 'tex'];
 const CANDIDATES = [...KINDS.map((k) => k.name), ...NOT_KINDS];
 const LOADED = KINDS.filter((k) => k.loaded).map((k) => k.name);
+const LIVE = ['keyboard', 'music', 'mic'];
 
 const IMAGE = 'void mainImage(out vec4 c, in vec2 f) { c = vec4(1.0); }';
 const DEFAULTS = { filter: 'nearest', wrap: 'repeat', vflip: false, srgb: false };
@@ -79,9 +80,10 @@ describe('the registry as its readers see it', () => {
     for (const name of LOADED) expect(markupChannel(`${name}:/media/x.png`).path).toBe('/media/x.png');
   });
 
-  it('markup names only the keyboard bare, sampled nearest/clamp whatever the attributes say', () => {
+  it('markup names the keyboard and the sound inputs bare; the keyboard is sampled nearest/clamp whatever the attributes say', () => {
     const accepted = CANDIDATES.filter((name) => markupChannel(name).kind !== 'unknown');
-    expect(accepted).toEqual(['keyboard']);
+    expect(accepted).toEqual(['keyboard', 'music', 'mic']);
+    expect(markupChannel('musicstream')).toEqual({ kind: 'music', buffer: null, path: null, sampler: DEFAULTS });
     expect(markupChannel('keyboard')).toEqual({
       kind: 'keyboard',
       buffer: null,
@@ -92,9 +94,9 @@ describe('the registry as its readers see it', () => {
 
   it('JSON ctypes name every kind (musicstream is music); anything else is unknown, with a warning', () => {
     const cases = [
-      ...KINDS.filter((k) => !['buffer', 'keyboard'].includes(k.name)).map((k) => [k.name, k.name, '/m.png']),
-      ['musicstream', 'music', '/m.png'],
-      ['keyboard', 'keyboard', null], // reads no file
+      // The element makes the keyboard and the sound inputs' silence: they keep no path.
+      ...KINDS.filter((k) => k.name !== 'buffer').map((k) => [k.name, k.name, LIVE.includes(k.name) ? null : '/m.png']),
+      ['musicstream', 'music', null],
       ...NOT_KINDS.map((name) => [name, 'unknown', '/m.png']),
     ];
     for (const [ctype, kind, path] of cases) {

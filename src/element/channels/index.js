@@ -1,3 +1,4 @@
+import { mic, music } from './audio.js';
 import { cubemap } from './cubemap.js';
 import { keyboard } from './keyboard.js';
 import { texture } from './texture.js';
@@ -14,10 +15,13 @@ import { volume } from './volume.js';
  *   fetches its file (before the first frame); a kind without `load` or `live` is not supported here
  * @property {(loaded: object, sampler: object, context: object) => { texture: object, size: number[], time?: () => number }} [bind]
  *   hands one channel its texture of what `load` gave; by default a copy, sampled as the input says
- * @property {(context: object) => { texture: object, size: number[] }} [live] the texture the element makes for it
+ * @property {(context: object, channel: string) => { texture: object, size: number[] }} [live] the texture the
+ *   element makes for it (`channel` names it in a warning: silence for a sound input)
  * @property {{ filter: string, wrap: string, vflip: boolean, srgb: boolean }} [fixedSampler] the site's
  *   sampling, whatever the input says
  * @property {() => object} [placeholder] shown when it failed to load; by default the 2D checker
+ * @property {(path: string) => object | null} [standIn] a seeded texture for a path Shadertoy fills with noise:
+ *   used where no file is given for it (no `media` base, no el.media entry), or the file does not load
  * @property {string[]} [aliases] other ctype names the JSON gives it
  */
 
@@ -36,9 +40,9 @@ export const CHANNEL_KINDS = new Map([
   ['cubemap', cubemap],
   ['volume', volume],
   ['video', video],
-  ['music', { ...UNSUPPORTED, aliases: ['musicstream'] }],
+  ['music', music],
   ['webcam', UNSUPPORTED],
-  ['mic', UNSUPPORTED],
+  ['mic', mic],
 ]);
 
 const names = (test) => [...CHANNEL_KINDS].filter(([, kind]) => test(kind)).map(([name]) => name);

@@ -73,8 +73,9 @@ export function loadImage(url, signal) {
   });
 }
 
-/** Whether el.media gives this path's file (then it wins over a noise stand-in). */
-export const givenInMedia = (path, { media }) => Object.hasOwn(media ?? {}, path);
+/** Whether a file is given for this path: an el.media entry, or a `media` base for a Shadertoy path (then it wins over a noise stand-in). */
+export const fileGiven = (path, { media, base }) =>
+  Object.hasOwn(media ?? {}, path) || (Boolean(base) && path.startsWith('/'));
 
 /** Seeded bytes (a 32-bit xorshift), so a stand-in is the same on every run. */
 export function noiseBytes(count, seed) {

@@ -1,7 +1,8 @@
 import { DataTexture, RedFormat, RGBAFormat, Texture } from 'three';
-import { givenInMedia, loadImage, noiseBytes, resolvePath } from './shared.js';
+import { loadImage, noiseBytes, resolvePath } from './shared.js';
 
-// Shadertoy's noise textures are only random numbers: stand-ins of the same size and
+// Shadertoy's noise textures are only random numbers: where no file is given for one (no
+// `media` base, no el.media entry) or it does not load, a stand-in of the same size and
 // format, by path. A Map, so that a path named 'constructor' is no noise texture.
 const NOISE = new Map([
   ['/media/a/0a40562379b63dfb89227e6d172f39fdce9022cba76623f1054a2c83d6c0ba5d.png', [64, 1]],
@@ -16,12 +17,14 @@ function noiseTexture([size, channels]) {
   return new DataTexture(data, size, size, channels === 1 ? RedFormat : RGBAFormat);
 }
 
-/** A noise stand-in unless el.media gives the file; else el.media's image, canvas or bitmap, or the URL's image. */
+/** el.media's image, canvas or bitmap, or the URL's image (a `media` base's for Shadertoy's paths). */
 async function load(path, where) {
-  if (NOISE.has(path) && !givenInMedia(path, where)) return noiseTexture(NOISE.get(path));
   const source = resolvePath(path, where);
   return new Texture(typeof source === 'string' ? await loadImage(source, where.signal) : source);
 }
 
+/** A seeded stand-in of the same size and format, for Shadertoy's five noise textures. */
+const standIn = (path) => (NOISE.has(path) ? noiseTexture(NOISE.get(path)) : null);
+
 /** `texture:path`: a 2D image, sampled as its input says; a missing one shows the checker. */
-export const texture = { samplerType: 'sampler2D', load };
+export const texture = { samplerType: 'sampler2D', load, standIn };
