@@ -95,6 +95,8 @@ export interface RecordOptions extends Omit<SnapshotOptions, 'time' | 'frame' | 
   startFrame?: number;
   /** The container (default 'webm'): VP9, AV1 or VP8 in WebM; H.264, VP9 or AV1 in MP4; or a GIF. */
   format?: 'webm' | 'mp4' | 'gif';
+  /** The video's sound track (default `el.audio`, a Sound tab): Opus in WebM, AAC or Opus in MP4; null for none. */
+  audio?: SceneAudio | null;
   /** Frames done of the total. */
   onProgress?: (done: number, total: number) => void;
 }
@@ -158,6 +160,28 @@ export type MediaEntry = MediaImage | HTMLVideoElement | readonly MediaImage[];
 
 /** `el.media`: a Shadertoy program's inputs by the path its export names (`'/media/a/….png'`). */
 export type SceneMedia = Record<string, MediaEntry>;
+
+/** Stereo samples of a Shadertoy program's Sound tab, as `el.audio.samples()` gives them. */
+export interface SoundSamples {
+  /** The left channel, -1..1. */
+  left: Float32Array;
+  /** The right channel, -1..1. */
+  right: Float32Array;
+  /** 44,100 samples a second. */
+  sampleRate: number;
+  /** The first sample's time, in seconds (the start asked for, to the nearest sample, within 0..duration). */
+  start: number;
+}
+
+/** `el.audio`: a Shadertoy program's Sound tab, rendered a block (262,144 samples, about 5.9 s) at a time. */
+export interface SceneAudio {
+  /** 44,100, Shadertoy's iSampleRate. */
+  readonly sampleRate: number;
+  /** Seconds of sound: 180, as on Shadertoy. */
+  readonly duration: number;
+  /** The samples from `start` for `seconds`, cut at `duration`; rejects when the Sound tab did not compile. */
+  samples(start: number, seconds: number): Promise<SoundSamples>;
+}
 
 /** A Shadertoy JSON export: `{ Shader: … }`, a shader object, `{ renderpass: […] }`, or an array of them. */
 export type ShadertoyExport = object;
@@ -233,6 +257,9 @@ export declare class RaylabScene extends HTMLElement {
 
   /** Uniform values by name: `el.uniforms.tint = [1, 0, 0]`. */
   readonly uniforms: SceneUniforms;
+
+  /** The Shadertoy program's Sound tab; null when the scene has none. */
+  readonly audio: SceneAudio | null;
 
   /** True while the scene holds still: the `paused` attribute, or reduced motion not yet overridden. */
   get paused(): boolean;

@@ -6,6 +6,8 @@ import { sharedContext } from './SharedContext.js';
 import { resolveScene } from './sceneSource.js';
 import { attachParts, showStatus } from './parts.js';
 import { CustomUniforms } from './customUniforms.js';
+import { attachSound } from './shadertoySound.js';
+import { SoundPlayer } from './SoundPlayer.js';
 import { adoptEarlyProperties, mirrorAttributes, parseCapture, parseDpr } from './attributes.js';
 
 const reducedMotion = () => globalThis.matchMedia?.('(prefers-reduced-motion: reduce)').matches ?? false;
@@ -41,10 +43,18 @@ export class RaylabScene extends Base {
   constructor() {
     super();
     Object.assign(this, attachParts(this));
-    this.playButton.addEventListener('click', () => this.play());
+    this.playButton.addEventListener('click', () => {
+      this.play();
+      this.player?.resume(); // a gesture: the browser lets sound start
+    });
+    this.addEventListener('pointerdown', () => this.player?.resume());
+    this.addEventListener('keydown', () => this.player?.resume());
 
     this.stage = null;
     this.scene = null;
+    this.sound = null; // a Shadertoy program's Sound tab (shadertoySound.js)
+    this.audioApi = null;
+    this.player = null; // plays the Sound tab (SoundPlayer.js)
     this.errors = [];
     this.lastDrawn = 0;
     this.connected = false;
@@ -86,6 +96,14 @@ export class RaylabScene extends Base {
     if (this.connected && this.scene?.program) this.load(); // a Shadertoy program, in any of its forms
   }
 
+  /**
+   * A Shadertoy program's Sound tab, null without one: `{ sampleRate, duration,
+   * samples(start, seconds) }`, the samples as `{ left, right }` Float32Arrays (docs/embedding.md).
+   */
+  get audio() {
+    return this.audioApi;
+  }
+
   get dpr() {
     return this.stage?.maxPixelRatio ?? parseDpr(this.getAttribute('dpr'));
   }
@@ -122,7 +140,8 @@ export class RaylabScene extends Base {
 
   /** A video (WebM, MP4) or GIF of exact frames: the clock steps 1/fps a frame (docs/export.md). @returns {Promise<Blob>} */
   async record(options = {}) {
-    return (await this.exporter()).record(this.stage, options);
+    const audio = this.sound?.linked ? this.audioApi : null; // a Sound tab that compiled: the video's track
+    return (await this.exporter()).record(this.stage, { audio, ...options });
   }
 
   /** src/export/, loaded on the first export. */
@@ -225,6 +244,10 @@ export class RaylabScene extends Base {
       this.stage = null;
       return;
     }
+    this.sound = attachSound(this.stage, scene.program);
+    this.audioApi = this.sound?.api() ?? null;
+    if (this.sound?.linked)
+      this.player = new SoundPlayer(this.sound, this.stage.clock, { onStarted: () => this.updatePlaying() });
     this.customUniforms.applyAll();
     this.drawFailures = 0;
     this.motionQuery = globalThis.matchMedia?.('(prefers-reduced-motion: reduce)') ?? null;
@@ -269,13 +292,12 @@ export class RaylabScene extends Base {
     const still = this.paused;
     if (still) this.stage.stop();
     else this.stage.start();
-    // Reduced motion: an animated scene waits for a click.
-    this.playButton.hidden = !(
-      still &&
-      !this.hasAttribute('paused') &&
-      this.stage.animated &&
-      !this.stage.clock.frozen
-    );
+    const frozen = this.stage.clock.frozen;
+    // Reduced motion: an animated scene waits for a click; sound waits for one in any case.
+    const held = still && !this.hasAttribute('paused') && this.stage.animated && !frozen;
+    const silent = this.player !== null && !this.player.started && !frozen;
+    this.playButton.textContent = silent ? '▶ Play sound' : '▶ Play';
+    this.playButton.hidden = !(held || silent);
   }
 
   /** Called by the shared context's frame loop. */
@@ -332,8 +354,12 @@ export class RaylabScene extends Base {
     if (!this.stage) return;
     sharedContext().remove(this);
     this.motionQuery?.removeEventListener('change', this.onMotionChange);
-    this.stage.dispose();
+    this.player?.dispose();
+    this.player = null;
+    this.stage.dispose(); // the sound with it, a part of the stage
     this.stage = null;
+    this.sound = null;
+    this.audioApi = null;
     this.playButton.hidden = true;
   }
 }

@@ -50,6 +50,25 @@ void main() {
   gl_FragColor = shadertoyColor;
 }`;
 
+/**
+ * The Sound tab's main(): each pixel of a SOUND_BLOCK_SIDE² block is one stereo sample,
+ * row by row from the block's first (iSoundSample), its time samp / iSampleRate, clamped to
+ * -1..1 as Shadertoy's 16-bit samples are. `vec2 mainSound(int, float)`, or an older
+ * program's `vec2 mainSound(float)`.
+ */
+export const SOUND_BLOCK_SIDE = 512;
+const soundFooter = (timeOnly) => `
+uniform int iSoundSample;
+void main() {
+  int samp = iSoundSample + int(gl_FragCoord.y) * ${SOUND_BLOCK_SIDE} + int(gl_FragCoord.x);
+  float time = float(samp) / iSampleRate;
+  vec2 value = ${timeOnly ? 'mainSound(time)' : 'mainSound(samp, time)'};
+  gl_FragColor = vec4(clamp(value, -1.0, 1.0), 0.0, 1.0);
+}`;
+
+/** Whether a Sound tab's mainSound takes the time alone (older programs), comments aside. */
+const soundTimeOnly = (code) => /\bmainSound\s*\(\s*(in\s+)?(highp\s+|mediump\s+)?float\b/.test(withoutComments(code));
+
 /** main(): the Image pass shows rgb at alpha 1; a buffer stores all four channels. */
 const footer = (keepAlpha) => `
 void main() {
@@ -99,14 +118,14 @@ export function wrapSource(source, name, shadertoy) {
 /**
  * One Shadertoy pass: the header, the Common tab's code, the pass's code and main(), each
  * counted from line 1 of its own file, so errors say `Common:5` or `Buffer B:3`.
- * @param {{ code: string, name: string, common?: string, kinds?: string[], keepAlpha?: boolean, cube?: boolean }} pass
+ * @param {{ code: string, name: string, common?: string, kinds?: string[], keepAlpha?: boolean, cube?: boolean, sound?: boolean }} pass
  */
-export function wrapPass({ code, name, common = '', kinds = [], keepAlpha = false, cube = false }) {
+export function wrapPass({ code, name, common = '', kinds = [], keepAlpha = false, cube = false, sound = false }) {
   const files = common ? ['Common', name, 'shadertoy-main'] : [name, 'shadertoy-main'];
   const names = files.map((file, i) => `${i + 1}=${label(file)}`).join(' ');
   const parts = common ? [common, code] : [code];
   const body = parts.map((text, i) => `#line 1 ${i + 1}\n${text}`).join('\n');
-  const main = cube ? CUBE_FOOTER : footer(keepAlpha);
+  const main = sound ? soundFooter(soundTimeOnly(code)) : cube ? CUBE_FOOTER : footer(keepAlpha);
   return `// glslify-files: ${names}\n${header(kinds)}\n${body}\n#line 1 ${files.length}${main}`;
 }
 

@@ -9,6 +9,7 @@ import {
   MAX_SHADERTOY_WARNINGS,
 } from '../runtime/limits.js';
 import { channelKind, jsonKind, LIVE_KINDS, URL_KINDS } from './channels/index.js';
+import { unboundChannelWarnings } from './sampledChannels.js';
 
 export class ShadertoyFormatError extends Error {
   constructor(message) {
@@ -136,6 +137,14 @@ function checkCubes(cubes) {
   if (cubes.length > 1) fail(`The shader has ${cubes.length} cubemap passes; one (Cube A) is allowed`);
 }
 
+/** The Sound tab (its `mainSound` code), or null; its channels are black, with a warning when it has inputs. */
+function soundPass(sounds, hasInputs, warnings) {
+  if (sounds.length > 1) fail(`The shader has ${sounds.length} sound passes; one is allowed`);
+  if (sounds.length === 0) return null;
+  if (hasInputs(sounds[0])) warnings.push('Sound reads channels, which are not supported: black');
+  return { type: 'sound', name: 'Sound', buffer: null, code: sounds[0].code, channels: [null, null, null, null] };
+}
+
 /** A buffer channel, or 'unknown' (black) with a warning when no pass writes that buffer. */
 function bufferChannel(letter, id, label, sampler, ctx) {
   // Buffers ignore vflip on the site (GetAcceptsVFlip is false for them).
@@ -233,6 +242,7 @@ export function parseShadertoyJson(value) {
   const buffers = [];
   const images = [];
   const cubes = [];
+  const sounds = [];
   let common = '';
   shader.renderpass.forEach((pass, i) => {
     if (!pass || typeof pass !== 'object') fail(`Pass ${i} is not an object`);
@@ -244,11 +254,12 @@ export function parseShadertoyJson(value) {
     else if (type === 'cubemap') {
       if (outputId(pass) != null) ctx.cubeOutputs.add(String(outputId(pass)));
       cubes.push(pass);
-    } else if (type === 'sound') warnings.push(`Sound pass "${clip(pass.name ?? 'Sound')}" is not supported: ignored`);
+    } else if (type === 'sound') sounds.push(pass);
     else warnings.push(`Pass "${clip(pass.name ?? i)}" of type "${clip(type)}" is not supported: ignored`);
   });
   checkCounts(images.length, buffers.length);
   checkCubes(cubes);
+  const sound = soundPass(sounds, (pass) => Array.isArray(pass.inputs) && pass.inputs.length > 0, warnings);
   const letters = buffers.map(bufferLetter);
   ctx.letters = claimLetters(letters);
   if (cubes.length) ctx.letters.add(CUBE_A);
@@ -256,7 +267,7 @@ export function parseShadertoyJson(value) {
     if (outputId(pass) != null) ctx.outputs.set(String(outputId(pass)), letters[i]);
   const lettered = buffers.map((pass, i) => ({ letter: letters[i], pass }));
   const passes = orderPasses(lettered, cubes, images[0], (pass, label) => jsonChannels(pass, label, ctx));
-  return { name, common, passes, warnings: warnings.list() };
+  return { name, common, passes, ...(sound && { sound }), warnings: warnings.list() };
 }
 
 function markupSampler(dataset, i, label, warnings) {
@@ -278,7 +289,8 @@ function markupChannel(value, dataset, i, label, ctx) {
   const buffer = /^buffer-([a-d])$/i.exec(value);
   if (buffer) return bufferChannel(buffer[1].toUpperCase(), null, reads, sampler, ctx);
   if (value === 'cube-a') return cubeChannel(reads, sampler, ctx);
-  if (LIVE_KINDS.includes(value)) return kindChannel(value, null, sampler);
+  const live = jsonKind(value); // `musicstream` is music here too
+  if (LIVE_KINDS.includes(live)) return kindChannel(live, null, sampler);
   const colon = value.indexOf(':');
   const kind = value.slice(0, colon);
   const path = value.slice(colon + 1).trim();
@@ -308,6 +320,7 @@ export function markupPasses(scripts) {
   const buffers = [];
   const images = [];
   const cubes = [];
+  const sounds = [];
   let common = '';
   scripts.forEach((script, i) => {
     const raw = script?.pass ?? (scripts.length === 1 ? 'image' : undefined);
@@ -319,12 +332,16 @@ export function markupPasses(scripts) {
     else if (pass === 'image') images.push(script);
     else if (/^buffer-[a-d]$/.test(pass)) buffers.push({ letter: pass.slice(-1).toUpperCase(), pass: script });
     else if (pass === 'cube-a') cubes.push(script);
+    else if (pass === 'sound') sounds.push(script);
     else warnings.push(`${label} is not a known pass: ignored`);
   });
   checkCounts(images.length, buffers.length);
   checkCubes(cubes);
+  const hasChannels = (script) => Object.keys(script.dataset ?? {}).some((key) => /^channel\d+$/.test(key));
+  const sound = soundPass(sounds, hasChannels, warnings);
   const ctx = { warnings, letters: claimLetters(buffers.map((b) => b.letter)) };
   if (cubes.length) ctx.letters.add(CUBE_A);
   const passes = orderPasses(buffers, cubes, images[0], (script, label) => markupChannels(script.dataset, label, ctx));
-  return { name: 'shadertoy', common, passes, warnings: warnings.list() };
+  for (const warning of unboundChannelWarnings(passes, common)) warnings.push(warning);
+  return { name: 'shadertoy', common, passes, ...(sound && { sound }), warnings: warnings.list() };
 }

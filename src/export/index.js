@@ -55,21 +55,29 @@ export async function snapshot(stage, options = {}) {
  * @param {{ fps?: number, duration?: number, start?: number, startFrame?: number, width?: number, height?: number,
  *   format?: 'webm'|'mp4'|'gif', spp?: number, signal?: AbortSignal,
  *   onProgress?: (done: number, total: number) => void,
- *   onData?: (chunk: Uint8Array, position: number) => unknown }} options
+ *   onData?: (chunk: Uint8Array, position: number) => unknown, audio?: object|null }} options
  *   onData: the file streamed as it is encoded, each chunk written at `position` (awaited:
- *   a slow writer holds the encoder back); the file is then never whole in the page
+ *   a slow writer holds the encoder back); the file is then never whole in the page.
+ *   audio: a sound (`el.audio`: sampleRate, samples(start, seconds)) a video gets as its track,
+ *   from `start` for exactly the frames' duration, to the sample
  * @returns {Promise<Blob|null>} the file; null when it went to onData
  */
 export async function record(stage, options = {}) {
-  const { format = 'webm', onData } = options;
+  const { format = 'webm', onData, audio = null } = options;
   if (!FORMATS.includes(format)) throw new RangeError(`format ${format}: want ${FORMATS.join(', ')}`);
   const plan = recording(stage, options);
   const exporter = new Exporter(stage);
   try {
     exporter.checkPrepasses(plan.size.width, plan.size.height);
-    const sink = await openSink(format, { ...plan.size, fps: plan.fps, onData });
+    const sound =
+      audio && SINKS[format].kind === 'video' ? { sampleRate: audio.sampleRate, numberOfChannels: 2 } : null;
+    const sink = await openSink(format, { ...plan.size, fps: plan.fps, onData, audio: sound });
+    const track = sound && sink.addAudio ? soundFeed(audio, plan, sink) : null; // a GIF has no sound
     try {
-      await eachFrame(exporter, plan, options, (image, k) => sink.add(image, k));
+      await eachFrame(exporter, plan, options, async (image, k) => {
+        await track?.through(k + 1);
+        await sink.add(image, k);
+      });
       return await handOver(await sink.finish(), onData);
     } catch (error) {
       sink.cancel();
@@ -124,6 +132,42 @@ async function eachFrame(exporter, { size, fps, start, first, count, spp }, { si
     await add(await exporter.still(frame), k);
     onProgress?.(k + 1, count);
   }
+}
+
+// Seconds of sound fed to the encoder at a time, ahead of the frames.
+const SOUND_FEED_SECONDS = 1;
+
+/**
+ * Feeds a recording's sound to its sink in step with its frames: `through(n)` has the samples
+ * of the first n frames' time added (a whole SOUND_FEED_SECONDS at a time, never past the last
+ * frame's end). Sample counts are whole numbers from `start`, so the track lasts exactly
+ * round(count / fps × sampleRate) samples, past the sound's own end as silence.
+ */
+function soundFeed(audio, { start, fps, count }, sink) {
+  const rate = audio.sampleRate;
+  const first = Math.round(start * rate);
+  const total = Math.round((count / fps) * rate);
+  const step = SOUND_FEED_SECONDS * rate;
+  let written = 0;
+  return {
+    async through(frames) {
+      const due = Math.min(total, Math.round((frames / fps) * rate));
+      while (written < due) {
+        const n = Math.min(total - written, step);
+        const { left, right } = await audio.samples((first + written) / rate, n / rate);
+        await sink.addAudio([padded(left, n), padded(right, n)], written / rate);
+        written += n;
+      }
+    },
+  };
+}
+
+/** `channel` at `n` samples: past the sound's end (180 s), silence. */
+function padded(channel, n) {
+  if (channel.length === n) return channel;
+  const out = new Float32Array(n);
+  out.set(channel.subarray(0, n));
+  return out;
 }
 
 /** A sink's result: a Blob returned, or handed to onData in chunks of EXPORT_CHUNK_BYTES; null when it streamed its own. */

@@ -45,6 +45,8 @@ export const MAX_SHADERTOY_PASSES = 16;
 export const MAX_SHADERTOY_DEPTH = 32;
 /** Warnings one Shadertoy program logs; past them, one line counts the rest. */
 export const MAX_SHADERTOY_WARNINGS = 20;
+/** Seconds of a Shadertoy Sound tab rendered (Shadertoy's own length); samples past it are not drawn. */
+export const MAX_SOUND_SECONDS = 180;
 /** Milliseconds a channel's file (an image, a cubemap's faces, a volume, a video's first frame) may take to load. */
 export const MAX_MEDIA_LOAD_MS = 10_000;
 

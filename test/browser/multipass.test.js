@@ -597,6 +597,54 @@ describe('Shadertoy buffers in an export', () => {
     expect(result.draws[30] / result.draws[6]).toBeLessThan(6);
   });
 
+  it('a buffer seeded from iDate at frame 0 is the same at frame N frozen as stepped: iDate steps with the frames', async () => {
+    // Frame 0 stores iDate; each later frame adds one step. A still at frame N simulates
+    // frames 0..N, and its frame 0 must see frame 0's iDate (0 s at time 0), not frame N's.
+    const html =
+      pass(
+        'buffer-a',
+        `void mainImage(out vec4 c, in vec2 f) {
+          if (iFrame == 0) c = vec4(fract(dot(iDate, vec4(1.0)) * 0.1), fract(iDate.w * 2.3 + 0.1), 0.0, 1.0);
+          else c = texelFetch(iChannel0, ivec2(f), 0) + vec4(0.0, 0.0, 1.0 / 255.0, 0.0);
+        }`,
+        'data-channel0="buffer-a"',
+      ) +
+      pass(
+        'image',
+        'void mainImage(out vec4 c, in vec2 f) { c = vec4(texelFetch(iChannel0, ivec2(f), 0).rgb, 1.0); }',
+        'data-channel0="buffer-a"',
+      );
+    const result = await page.evaluate(
+      async (html, setUpSource) => {
+        const setUp = eval(`(${setUpSource})`);
+        const [width, height, fps, count] = [8, 4, 32, 6];
+        const scene = await setUp(html, 'paused');
+        const stepped = [];
+        await scene.exporter.recordFrames(scene.scene.stage, {
+          width,
+          height,
+          fps,
+          duration: count / fps,
+          onFrame: async (png, k) => (stepped[k] = Array.from((await scene.pixels(png)).slice(0, 3))),
+        });
+        const frozen = [];
+        for (let k = 0; k < count; k++) {
+          const still = await scene.scene.snapshot({ width, height, time: k / fps, frame: k, fps });
+          frozen.push(Array.from((await scene.pixels(still)).slice(0, 3)));
+        }
+        scene.done();
+        return { errors: scene.errors, stepped, frozen };
+      },
+      html,
+      setUp.toString(),
+    );
+    expect(result.errors).toEqual([]);
+    expect(result.stepped.map((p) => p[2])).toEqual([0, 1, 2, 3, 4, 5]);
+    expect(result.frozen).toEqual(result.stepped);
+    // Every frame keeps frame 0's seed.
+    expect(new Set(result.frozen.map((p) => `${p[0]},${p[1]}`)).size).toBe(1);
+  });
+
   it('refuses an export whose buffers pass MAX_FLOAT_TARGET_BYTES, naming the largest size that fits, which renders', async () => {
     // Four buffers, two RGBA32F targets each: 128 bytes a pixel, 2,097,152 pixels in 256 MiB.
     const step = 'void mainImage(out vec4 c, in vec2 f) { c = texelFetch(iChannel0, ivec2(f), 0) + 0.25; }';

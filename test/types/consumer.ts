@@ -64,6 +64,9 @@ el.shadertoy = { renderpass: [] };
 el.shadertoy = 'export.json';
 el.media = { '/media/a/noise.png': 'noise.png', '/media/a/cube.png': ['a', 'b', 'c', 'd', 'e', 'f'] };
 el.media = { '/media/a/video.webm': document.createElement('video') };
+el.audio?.samples(0, 1).then(({ left, right, sampleRate }) => left.length + right[0] + sampleRate);
+// @ts-expect-error el.audio is read-only
+el.audio = null;
 el.addEventListener('error', (e) => e.detail.log);
 el.addEventListener('ready', (e) => e.detail.frame.toFixed(0));
 el.addEventListener('contextlost', () => el.pause());
@@ -194,7 +197,12 @@ export {
 // Export: a still and a recording, with their options checked.
 export async function exports(el: RaylabScene): Promise<number> {
   const still: Blob = await el.snapshot({ width: 3840, height: 2160, spp: 16 });
-  const video: Blob = await el.record({ fps: 30, duration: 2, format: 'webm', onProgress: (done, total) => done / total });
+  const video: Blob = await el.record({
+    fps: 30,
+    duration: 2,
+    format: 'webm',
+    onProgress: (done, total) => done / total,
+  });
   // @ts-expect-error a format the element does not write
   await el.record({ format: 'avi' });
   return still.size + video.size;

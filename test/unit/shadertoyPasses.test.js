@@ -30,6 +30,7 @@ const NEAREST_CLAMP = S('nearest', 'clamp', false);
 const DEFAULTS = S('nearest', 'repeat', false);
 const KEYBOARD = ch('keyboard', null, null, NEAREST_CLAMP);
 const EMPTY = [null, null, null, null];
+const SOUND_PASS = pass('sound', 'Sound', null, SOUND, EMPTY);
 
 const errorOf = (fn) => {
   try {
@@ -205,7 +206,7 @@ describe('parseShadertoyJson: samplers, letters and links', () => {
     ]);
   });
 
-  it('ignores a Sound pass with a warning; links Cube A by its site id and by its output id, after the buffers', () => {
+  it('keeps a Sound pass beside the passes; links Cube A by its site id and by its output id, after the buffers', () => {
     const inputs = [
       site(0, 'cubemap', '4dX3Rr', '/media/previz/cubemap00.png', 'nearest', 'clamp', 'true'),
       api(1, 'cubemap', 41, '/media/previz/cubemap00.png', 'linear'),
@@ -222,7 +223,23 @@ describe('parseShadertoyJson: samplers, letters and links', () => {
         null,
       ]),
     ]);
-    expect(program.warnings).toEqual(['Sound pass "Sound" is not supported: ignored']);
+    expect(program.sound).toEqual(SOUND_PASS);
+    expect(program.warnings).toEqual([]);
+  });
+
+  it('keeps the Sound tab by type or by name, warns when it reads channels, refuses two', () => {
+    const named = { name: 'Sound', code: SOUND, inputs: [] };
+    expect(parseShadertoyJson(bare([], named)).sound).toEqual(SOUND_PASS);
+    expect(parseShadertoyJson(bare([])).sound).toBeUndefined();
+    const reading = parseShadertoyJson(bare([], rp('sound', 'Sound', SOUND, [api(0, 'keyboard', 33)])));
+    expect(reading.sound).toEqual(SOUND_PASS);
+    expect(reading.warnings).toEqual(['Sound reads channels, which are not supported: black']);
+    const two = bare([], rp('sound', 'Sound', SOUND), rp('sound', 'Sound', SOUND));
+    expect(errorOf(() => parseShadertoyJson(two))?.message).toBe('The shader has 2 sound passes; one is allowed');
+    const tab = (pass, code, dataset = {}) => ({ pass, code, dataset: { pass, ...dataset } });
+    const markup = markupPasses([tab('image', IMAGE), tab('sound', SOUND, { channel0: 'keyboard' })]);
+    expect(markup.sound).toEqual(SOUND_PASS);
+    expect(markup.warnings).toEqual(['Sound reads channels, which are not supported: black']);
   });
 
   it('turns Cube A inputs into unknown channels when no pass writes Cube A, and refuses two cube passes', () => {
@@ -392,8 +409,8 @@ describe('markupPasses', () => {
         null,
       ]),
     ]);
+    expect(program.sound).toEqual(SOUND_PASS);
     expect(program.warnings).toEqual([
-      'Script 2 (data-pass="sound") is not a known pass: ignored',
       'Image: data-channel5 is outside 0..3: ignored',
       'Image reads channel 0 from "webcam", which is not a known input: black',
       'Image: data-filter1="cubic" is not nearest|linear|mipmap: nearest used',
