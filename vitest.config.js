@@ -1,12 +1,15 @@
 import { defineConfig } from 'vitest/config';
 
 // Slow suites CI runs after `npm test` (`npm run test:extra`): the live editor, the fuzzing
-// of hostile input, and the path tracer's Monte Carlo statistics and accumulation.
+// of hostile input, the path tracer's Monte Carlo statistics and accumulation, and Shadertoy's
+// media edges (loads that wait out their 10 s deadline) and live inputs (a browser of their own).
 const EXTRA = [
   'test/browser/editor.test.js',
   'test/browser/fuzz.test.js',
   'test/browser/pathtrace.test.js',
   'test/browser/accumulation.test.js',
+  'test/browser/shadertoyInputs.test.js',
+  'test/browser/liveInputs.test.js',
 ];
 
 export default defineConfig({

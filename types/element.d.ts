@@ -155,8 +155,8 @@ export type SceneUniforms = Record<string, UniformValue | undefined>;
 /** An image for a Shadertoy channel in `el.media`: a URL, or a loaded image, canvas or bitmap. */
 export type MediaImage = string | HTMLImageElement | HTMLCanvasElement | ImageBitmap;
 
-/** An `el.media` entry: an image, a `<video>`, or a cubemap's six faces (+X, −X, +Y, −Y, +Z, −Z). */
-export type MediaEntry = MediaImage | HTMLVideoElement | readonly MediaImage[];
+/** An `el.media` entry: an image, a `<video>`, an `<audio>` (music), or a cubemap's six faces (+X, −X, +Y, −Y, +Z, −Z). */
+export type MediaEntry = MediaImage | HTMLVideoElement | HTMLAudioElement | readonly MediaImage[];
 
 /** `el.media`: a Shadertoy program's inputs by the path its export names (`'/media/a/….png'`). */
 export type SceneMedia = Record<string, MediaEntry>;

@@ -49,6 +49,9 @@ export class RaylabScene extends Base {
     });
     this.addEventListener('pointerdown', () => this.player?.resume());
     this.addEventListener('keydown', () => this.player?.resume());
+    this.addEventListener('dragover', (event) => soundFile(event) && event.preventDefault());
+    this.addEventListener('drop', (event) => this.dropSound(event));
+    this.droppedMusic = null; // an <audio> of a sound file dropped on the element, played by its music channels
 
     this.stage = null;
     this.scene = null;
@@ -126,6 +129,17 @@ export class RaylabScene extends Base {
   }
   pause() {
     this.paused = true;
+  }
+
+  /** A sound file dropped on the element: its music channels (Shadertoy's music, musicstream) play it instead. */
+  dropSound(event) {
+    const file = soundFile(event);
+    if (!file) return;
+    event.preventDefault();
+    this.droppedMusic?.pause();
+    if (this.droppedMusic) URL.revokeObjectURL(this.droppedMusic.src);
+    this.droppedMusic = Object.assign(document.createElement('audio'), { loop: true, src: URL.createObjectURL(file) });
+    if (this.scene?.program) this.load();
   }
 
   /** Frames drawn, frame time, size: as window.raylab.stats() on a demo page. */
@@ -356,12 +370,20 @@ export class RaylabScene extends Base {
     this.motionQuery?.removeEventListener('change', this.onMotionChange);
     this.player?.dispose();
     this.player = null;
+    this.droppedMusic?.pause(); // its program goes (a reload plays it again from the next gesture)
     this.stage.dispose(); // the sound with it, a part of the stage
     this.stage = null;
     this.sound = null;
     this.audioApi = null;
     this.playButton.hidden = true;
   }
+}
+
+/** The first audio file a drag or drop carries, or null. */
+function soundFile(event) {
+  const items = [...(event.dataTransfer?.items ?? [])];
+  if (event.type === 'dragover') return items.some((item) => item.kind === 'file' && item.type.startsWith('audio/'));
+  return [...(event.dataTransfer?.files ?? [])].find((file) => file.type.startsWith('audio/')) ?? null;
 }
 
 // Properties mirror the attributes (`el.demo = 'csg'`, `el.time = 1.5`, `el.mouse = [0.5, 0.5]`).

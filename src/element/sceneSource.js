@@ -98,6 +98,7 @@ async function programScene(element, program) {
   const warn = (message) => console.warn(`raylab-scene: ${message}`);
   for (const warning of program.warnings) warn(warning);
   const where = { media: element.media ?? {}, base: element.getAttribute('media'), warn, maxSide3D: maxSide3D() };
+  where.dropped = element.droppedMusic ?? null; // a sound file dropped on the element plays in every music channel
   const inputs = await loadInputs(program, where);
   try {
     return {

@@ -1,5 +1,6 @@
 import { DataTexture, Vector3 } from 'three';
 import { samplerType } from './channels/index.js';
+import { SHADERTOY_SAMPLE_RATE, liveSampleRate } from './channels/liveAudio.js';
 
 /**
  * Shadertoy mode: a shader written for shadertoy.com (`void mainImage(out vec4 fragColor,
@@ -13,7 +14,7 @@ import { samplerType } from './channels/index.js';
 export const SHADERTOY_ALIASES = { iTime: 'time', iMouse: 'mouse', iFrame: 'frame' };
 export const SHADERTOY_ANIMATED = ['iTimeDelta', 'iFrameRate', 'iDate'];
 /** Shadertoy's uniforms that its beforeDraw hook sets every frame (Builtins' perFrame). */
-export const SHADERTOY_PER_FRAME = ['iResolution', ...SHADERTOY_ANIMATED];
+export const SHADERTOY_PER_FRAME = ['iResolution', 'iSampleRate', ...SHADERTOY_ANIMATED];
 
 /** The uniforms Shadertoy declares, with each channel's sampler type from its input's kind. */
 function header(kinds = []) {
@@ -30,7 +31,7 @@ function header(kinds = []) {
     ...channels,
     'uniform vec3 iChannelResolution[4];',
     'uniform float iChannelTime[4];',
-    '#define iSampleRate 44100.0',
+    'uniform float iSampleRate;',
   ].join('\n');
 }
 
@@ -136,6 +137,7 @@ export function shadertoyInputs() {
   black ??= Object.assign(new DataTexture(new Uint8Array([0, 0, 0, 255]), 1, 1), { needsUpdate: true });
   const uniforms = {
     iResolution: { value: new Vector3(1, 1, 1) },
+    iSampleRate: { value: SHADERTOY_SAMPLE_RATE },
     iTimeDelta: { value: 1 / 60 },
     iFrameRate: { value: 60 },
     iDate: { value: [2000, 0, 1, 0] },
@@ -149,6 +151,8 @@ export function shadertoyInputs() {
   let last = null;
   const beforeDraw = (all, { width, height, frozen }) => {
     all.iResolution.value.set(width, height, 1);
+    // The live inputs' AudioContext's rate once one runs; a frozen clock's captures keep 44100.
+    all.iSampleRate.value = frozen ? SHADERTOY_SAMPLE_RATE : liveSampleRate();
     const time = all.time.value;
     const delta = last === null || time <= last ? 1 / 60 : time - last;
     last = time;

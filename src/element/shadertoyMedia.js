@@ -71,21 +71,33 @@ function load({ kind, path }, where) {
  * video's with its clock, `time`). `maxSide3D` is the context's MAX_3D_TEXTURE_SIZE.
  * `dispose()` lets go of everything, bound or not: the program's textures and the videos it
  * made, a load that lands later included.
- * @returns {Promise<{ texture(channel, name): { texture, size, time? }, keyboard: Keyboard, videos: VideoClock, dispose(): void }>}
+ * `animates` is whether a live input (microphone, music, camera) was bound: it redraws every frame.
+ * @returns {Promise<{ texture(channel, name): { texture, size, time?, frame? }, keyboard: Keyboard, videos: VideoClock, animates: boolean, dispose(): void }>}
  */
-export async function loadInputs(program, { media, base, warn, maxSide3D }) {
+export async function loadInputs(program, { media, base, warn, maxSide3D, dropped = null }) {
   const where = { media, base, maxSide3D };
   const loaded = new Map();
   const keyboard = new Keyboard();
   const videos = new VideoClock();
   const textures = [keyboard.texture];
   const own = (texture) => (textures.push(texture), texture); // disposed with the program
-  const context = { keyboard, videos, own, warn, warned: new Set() };
+  const stops = []; // what live inputs started: streams, gesture listeners, audio nodes
+  const made = new Map(); // a live input's texture, made once a program however many channels read it
+  const stop = new AbortController();
+  let live = false;
+  const context = {
+    ...{ keyboard, videos, own, warn, warned: new Set(), signal: stop.signal, dropped },
+    later: (fn) => (stop.signal.aborted ? fn() : stops.push(fn)),
+    animate: () => (live = true),
+    once: (key, make) => (made.has(key) ? made.get(key) : made.set(key, make()).get(key)),
+  };
   let disposed = false;
   const release = (channel, { value }) => value && channelKind(channel.kind).dispose?.(value);
   const dispose = () => {
     if (disposed) return;
     disposed = true;
+    stop.abort();
+    stops.splice(0).forEach((fn) => fn());
     textures.forEach((t) => t.dispose());
     videos.dispose();
     for (const [channel, result] of loaded.values()) release(channel, result);
@@ -104,14 +116,19 @@ export async function loadInputs(program, { media, base, warn, maxSide3D }) {
   }
   const texture = (channel, name) => {
     const kind = channelKind(channel.kind);
-    if (kind?.live) return kind.live(context, name);
+    if (kind?.live && !(kind.load && channel.path)) return kind.live(context, name, channel.sampler);
     const [, { value, error, standIn } = {}] = loaded.get(inputKey(channel)) ?? [];
     if (!value) return missing(channel, kind, name, warn, own, error);
     if (standIn)
       warn(`${name}: ${quote(channel.path)} could not be loaded (${standIn.message}); showing a seeded noise stand-in`);
-    return (kind.bind ?? bindCopy)(value, channel.sampler, context);
+    return (kind.bind ?? bindCopy)(value, channel.sampler, context, name);
   };
-  return { texture, keyboard, videos, dispose };
+  return {
+    ...{ texture, keyboard, videos, dispose },
+    get animates() {
+      return live; // a live input redraws every frame
+    },
+  };
 }
 
 /** A placeholder of the sampler type the channel declares, and a warning naming channel, path and reason. */
@@ -119,8 +136,11 @@ function missing(channel, kind, name, warn, own, error) {
   const why = kind?.load
     ? `could not be loaded (${error?.message ?? 'no file'})`
     : `(${channel.kind}) is not supported`;
-  warn(`${name}: ${channel.path ? quote(channel.path) : channel.kind} ${why}; showing a placeholder`);
+  warn(
+    `${name}: ${channel.path ? quote(channel.path) : channel.kind} ${why}; showing ${kind?.placeholderName ?? 'a placeholder'}`,
+  );
   const texture = own((kind?.placeholder ?? checker)());
   texture.needsUpdate = true;
-  return { texture, size: [8, 8, 1] };
+  const { width, height } = texture.isDataTexture ? texture.image : { width: 8, height: 8 };
+  return { texture, size: [width, height, 1] };
 }

@@ -79,8 +79,9 @@ function checkShape(value, cap) {
 
 /** A channel of a kind in the registry: one the element makes (the keyboard) has no path, and a fixed sampler wins. */
 function kindChannel(name, path, sampler) {
-  const { live, fixedSampler } = channelKind(name);
-  return { kind: name, buffer: null, path: live ? null : path, sampler: fixedSampler ? { ...fixedSampler } : sampler };
+  const { live, load, fixedSampler } = channelKind(name);
+  const kept = live && !load ? null : path;
+  return { kind: name, buffer: null, path: kept, sampler: fixedSampler ? { ...fixedSampler } : sampler };
 }
 
 /** The site's Sampler2Renderer: strict string compares, anything else is the default. */

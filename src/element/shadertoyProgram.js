@@ -44,21 +44,23 @@ function passUniforms(stage) {
 }
 
 /**
- * Binds a pass's channels that are not buffers (textures, keyboard, videos, placeholders).
- * @returns {(() => void)[]} per video channel: sets its iChannelTime and size for the frame
+ * Binds a pass's channels that are not buffers (textures, keyboard, videos, live inputs, placeholders).
+ * @returns {(() => void)[]} per video or live channel: sets its texture, iChannelTime and size for the frame
  */
 function bindInputs(pass, uniforms, inputs) {
   return pass.channels.flatMap((c, i) => {
     if (!c || c.buffer) return [];
-    const { texture, size, time } = inputs.texture(c, `${pass.name} iChannel${i}`);
-    uniforms[`iChannel${i}`].value = texture;
+    const { texture, size, time, frame } = inputs.texture(c, `${pass.name} iChannel${i}`);
+    const uniform = uniforms[`iChannel${i}`];
+    uniform.value = texture;
     uniforms.iChannelResolution.value[i].set(...size);
-    if (!time) return [];
-    const video = texture.image;
+    if (!time && !frame) return [];
     return [
       () => {
-        uniforms.iChannelTime.value[i] = time();
-        if (video.videoWidth) uniforms.iChannelResolution.value[i].set(video.videoWidth, video.videoHeight, 1);
+        if (frame) uniform.value = frame();
+        if (time) uniforms.iChannelTime.value[i] = time();
+        const video = uniform.value.image;
+        if (video?.videoWidth) uniforms.iChannelResolution.value[i].set(video.videoWidth, video.videoHeight, 1);
       },
     ];
   });
@@ -150,7 +152,7 @@ export function attachBuffers(stage, program, inputs) {
   clocks.push(...bindInputs(image, stage.uniforms, inputs));
   const chain = new BufferChain(stage.renderer, { quad: stage.quad, buffers: specs });
   const imageReads = bufferReads(image, order, stage.uniforms);
-  const animates = buffers.length > 0 || inputs.videos.animates;
+  const animates = buffers.length > 0 || inputs.videos.animates || inputs.animates;
   const part = new ShadertoyBuffers(stage, { chain, clocks, imageReads, inputs, animates, specs });
   return { part, errors: chain.compile() };
 }

@@ -26,7 +26,10 @@ export class ShadertoySound extends StagePart {
     black ??= Object.assign(new DataTexture(new Uint8Array([0, 0, 0, 255]), 1, 1), { needsUpdate: true });
     // Every sampler bound to black: an unbound one would read texture unit 0, maybe the target itself.
     const channels = Object.fromEntries([0, 1, 2, 3].map((i) => [`iChannel${i}`, { value: black }]));
-    this.pass = new Pass({ quad: stage.quad, uniforms: { iSoundSample: { value: 0 }, ...channels } });
+    this.pass = new Pass({
+      quad: stage.quad,
+      uniforms: { iSoundSample: { value: 0 }, iSampleRate: { value: SOUND_SAMPLE_RATE }, ...channels },
+    });
     const { code, name } = program.sound;
     this.source = wrapPass({ code, name, common: program.common, sound: true });
     this.target = null;

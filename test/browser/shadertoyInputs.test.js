@@ -156,8 +156,11 @@ describe('Shadertoy inputs: names and URLs', () => {
 });
 
 describe('Shadertoy inputs: sound', () => {
-  it('music, musicstream and mic give silence (512×2 zeros) and one warning a kind; a webcam is the placeholder', async () => {
-    const { page, log } = await openElements();
+  // test/browser/liveInputs.test.js has them play; here each is refused or missing.
+  it('music files that do not load and a refused mic give silence (512×2 zeros), a refused webcam the placeholder, each warned', async () => {
+    const deny = () =>
+      (navigator.mediaDevices.getUserMedia = () => Promise.reject(new DOMException('no', 'NotAllowedError')));
+    const { page, log } = await openElements(deny);
     const code = `void mainImage(out vec4 c, in vec2 f) {
       bool sized = iChannelResolution[0].xy == vec2(512.0, 2.0) && iChannelResolution[1].xy == vec2(512.0, 2.0)
         && iChannelResolution[2].xy == vec2(512.0, 2.0);
@@ -173,13 +176,18 @@ describe('Shadertoy inputs: sound', () => {
     const got = await page.evaluate((json) => window.mount({ shadertoy: json }), json);
     expect(got.errors).toEqual([]);
     expect(got.pixels).toEqual([[0, 0, 0], [0, 0, 0], [255, 0, 0], MAGENTA]);
-    const silent = log.warnings.filter((w) => /gives silence: no audio input here/.test(w));
-    expect(silent).toEqual([
-      'raylab-scene: Image iChannel0: music gives silence: no audio input here',
-      'raylab-scene: Image iChannel2: mic gives silence: no audio input here',
+    const warned = (pattern) => log.warnings.filter((w) => pattern.test(w));
+    expect(warned(/showing silence$/)).toEqual(
+      ['music', 'musicstream'].map(
+        (name, i) =>
+          `raylab-scene: Image iChannel${i}: "/media/a/${name}.mp3" could not be loaded (load failed); showing silence`,
+      ),
+    );
+    expect(warned(/: (mic|webcam) /)).toEqual([
+      'raylab-scene: Image iChannel2: mic gives silence: NotAllowedError: no',
+      'raylab-scene: Image iChannel3: webcam is not available (NotAllowedError: no); showing a placeholder',
     ]);
-    expect(log.warnings.filter((w) => /placeholder/.test(w))).toHaveLength(1); // the webcam's
-    // Markup names them bare.
+    // Markup names them bare: music with no file is silence.
     const markup = {
       code: 'void mainImage(out vec4 c, in vec2 f) { c = texelFetch(iChannel0, ivec2(0), 0) + vec4(0, 0, 0.5, 1); }',
     };
@@ -188,6 +196,7 @@ describe('Shadertoy inputs: sound', () => {
       expect(bare.errors).toEqual([]);
       expect(bare.pixels[0]).toEqual([0, 0, 128]);
     }
+    expect(warned(/music gives silence: no file given/)).toHaveLength(2);
     expect(log.pageErrors).toEqual([]);
     await page.close();
   });

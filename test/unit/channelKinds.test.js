@@ -5,7 +5,8 @@ import { markupPasses, parseShadertoyJson } from '../../src/element/shadertoyPas
 
 // Shadertoy's input kinds as this element supports them, written out by hand (not read
 // from the registry): the GLSL type each iChannel is declared with, and whether it is
-// read from a file (then markup names it `kind:path`).
+// read from a file (then markup names it `kind:path`), and whether the element makes it
+// (then markup names it bare): music is both, a file where one is named, else silence.
 const KINDS = [
   { name: 'buffer', samplerType: 'sampler2D', loaded: false },
   { name: 'keyboard', samplerType: 'sampler2D', loaded: false },
@@ -13,7 +14,7 @@ const KINDS = [
   { name: 'cubemap', samplerType: 'samplerCube', loaded: true },
   { name: 'volume', samplerType: 'sampler3D', loaded: true },
   { name: 'video', samplerType: 'sampler2D', loaded: true },
-  { name: 'music', samplerType: 'sampler2D', loaded: false },
+  { name: 'music', samplerType: 'sampler2D', loaded: true },
   { name: 'webcam', samplerType: 'sampler2D', loaded: false },
   { name: 'mic', samplerType: 'sampler2D', loaded: false },
 ];
@@ -22,7 +23,9 @@ const SAMPLER_TYPES = ['sampler2D', 'samplerCube', 'sampler3D'];
 const NOT_KINDS = ['__proto__', 'constructor', 'toString', 'hasOwnProperty', 'valueOf', 'unknown', 'Texture', 'tex'];
 const CANDIDATES = [...KINDS.map((k) => k.name), ...NOT_KINDS];
 const LOADED = KINDS.filter((k) => k.loaded).map((k) => k.name);
-const LIVE = ['keyboard', 'music', 'mic'];
+const BARE = ['keyboard', 'music', 'webcam', 'mic'];
+// Kinds that keep no path: the element makes them whatever the JSON names.
+const PATHLESS = ['keyboard', 'webcam', 'mic'];
 
 const IMAGE = 'void mainImage(out vec4 c, in vec2 f) { c = vec4(1.0); }';
 const DEFAULTS = { filter: 'nearest', wrap: 'repeat', vflip: false, srgb: false };
@@ -80,9 +83,9 @@ describe('the registry as its readers see it', () => {
     for (const name of LOADED) expect(markupChannel(`${name}:/media/x.png`).path).toBe('/media/x.png');
   });
 
-  it('markup names the keyboard and the sound inputs bare; the keyboard is sampled nearest/clamp whatever the attributes say', () => {
+  it('markup names the keyboard, the webcam and the sound inputs bare; the keyboard is sampled nearest/clamp whatever the attributes say', () => {
     const accepted = CANDIDATES.filter((name) => markupChannel(name).kind !== 'unknown');
-    expect(accepted).toEqual(['keyboard', 'music', 'mic']);
+    expect(accepted).toEqual(BARE);
     expect(markupChannel('musicstream')).toEqual({ kind: 'music', buffer: null, path: null, sampler: DEFAULTS });
     expect(markupChannel('keyboard')).toEqual({
       kind: 'keyboard',
@@ -94,9 +97,13 @@ describe('the registry as its readers see it', () => {
 
   it('JSON ctypes name every kind (musicstream is music); anything else is unknown, with a warning', () => {
     const cases = [
-      // The element makes the keyboard and the sound inputs' silence: they keep no path.
-      ...KINDS.filter((k) => k.name !== 'buffer').map((k) => [k.name, k.name, LIVE.includes(k.name) ? null : '/m.png']),
-      ['musicstream', 'music', null],
+      // The element makes the keyboard, the webcam and the microphone: they keep no path.
+      ...KINDS.filter((k) => k.name !== 'buffer').map((k) => [
+        k.name,
+        k.name,
+        PATHLESS.includes(k.name) ? null : '/m.png',
+      ]),
+      ['musicstream', 'music', '/m.png'],
       ...NOT_KINDS.map((name) => [name, 'unknown', '/m.png']),
     ];
     for (const [ctype, kind, path] of cases) {

@@ -397,7 +397,7 @@ describe('markupPasses', () => {
 
   it('warns about unknown channel, sampler and pass values', () => {
     const image = script('image', IMAGE, {
-      ...{ channel0: 'webcam', channel1: 'texture:/t.png', filter1: 'cubic', vflip1: 'yes' },
+      ...{ channel0: 'webcam:/w.mp4', channel1: 'texture:/t.png', filter1: 'cubic', vflip1: 'yes' },
       ...{ channel2: 'buffer-c', channel5: 'keyboard' },
     });
     const program = markupPasses([image, script('sound', SOUND)]);
@@ -412,7 +412,7 @@ describe('markupPasses', () => {
     expect(program.sound).toEqual(SOUND_PASS);
     expect(program.warnings).toEqual([
       'Image: data-channel5 is outside 0..3: ignored',
-      'Image reads channel 0 from "webcam", which is not a known input: black',
+      'Image reads channel 0 from "webcam:/w.mp4", which is not a known input: black',
       'Image: data-filter1="cubic" is not nearest|linear|mipmap: nearest used',
       'Image: data-vflip1="yes" is not true|false: false used',
       'Image reads channel 2 from Buffer C, which no pass writes: black',

@@ -4,29 +4,37 @@ import { keyboard } from './keyboard.js';
 import { texture } from './texture.js';
 import { video } from './video.js';
 import { volume } from './volume.js';
+import { webcam } from './webcam.js';
 
 /**
  * One kind of Shadertoy channel input. What a kind does decides how it is named: a kind
  * with `load` is read from a file (markup `kind:path`), a kind with `live` is made by the
- * element (markup names it bare, and it has no path); any other is named only by the JSON.
+ * element (markup names it bare, and it has no path); one with both (music) is read from its
+ * file where a path is given, made by `live` where none is.
  * @typedef {object} ChannelKind
  * @property {'sampler2D' | 'samplerCube' | 'sampler3D'} samplerType how the pass header declares its iChannelN
  * @property {(path: string, where: { media?: object, base?: string | null }) => Promise<object>} [load]
  *   fetches its file (before the first frame); a kind without `load` or `live` is not supported here
- * @property {(loaded: object, sampler: object, context: object) => { texture: object, size: number[], time?: () => number }} [bind]
+ * @property {(loaded: object, sampler: object, context: object, channel: string) => LiveTexture} [bind]
  *   hands one channel its texture of what `load` gave; by default a copy, sampled as the input says
- * @property {(context: object, channel: string) => { texture: object, size: number[] }} [live] the texture the
- *   element makes for it (`channel` names it in a warning: silence for a sound input)
+ * @property {(context: object, channel: string, sampler: object) => LiveTexture} [live] the texture the
+ *   element makes for it (`channel` names it in a warning: silence for a sound input). `context`
+ *   holds `own(texture)`, `warn`, `later(fn)` (run when the program goes), `signal` (aborted then),
+ *   `animate()` (the scene redraws every frame) and `once(key, make)` (one result a program a key)
  * @property {{ filter: string, wrap: string, vflip: boolean, srgb: boolean }} [fixedSampler] the site's
  *   sampling, whatever the input says
  * @property {() => object} [placeholder] shown when it failed to load; by default the 2D checker
+ * @property {string} [placeholderName] what its warning calls the placeholder ('silence'); 'a placeholder' by default
  * @property {(path: string) => object | null} [standIn] a seeded texture for a path Shadertoy fills with noise:
  *   used where no file is given for it (no `media` base, no el.media entry), or the file does not load
  * @property {string[]} [aliases] other ctype names the JSON gives it
  */
 
-// Named by Shadertoy's JSON, drawn here by nothing: a warning and the checker.
-const UNSUPPORTED = { samplerType: 'sampler2D' };
+/**
+ * What `bind` and `live` give a channel: its texture and size, and per frame (live inputs)
+ * `time()` for its iChannelTime and `frame()`, the texture to bind this frame, refreshed.
+ * @typedef {{ texture: object, size: number[], time?: () => number, frame?: () => object }} LiveTexture
+ */
 
 /**
  * Every channel kind, by the name the JSON's ctype and the markup give it: the parser, the
@@ -41,7 +49,7 @@ export const CHANNEL_KINDS = new Map([
   ['volume', volume],
   ['video', video],
   ['music', music],
-  ['webcam', UNSUPPORTED],
+  ['webcam', webcam],
   ['mic', mic],
 ]);
 
