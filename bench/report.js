@@ -25,6 +25,7 @@ import {
   refineSection,
   elementSection,
   handoverSection,
+  soundSection,
 } from './sections.js';
 
 export { checkResults, costBreakdown, pareto, rowById } from './rows.js';
@@ -51,6 +52,7 @@ export function writeReport(results, dir, name = 'REPORT.md') {
   if (results.extra.refine) out.push(...refineSection(results.extra.refine, results.demos));
   if (results.extra.element) out.push(...elementSection(results.extra.element));
   if (results.extra.handover) out.push(...handoverSection(results.extra.handover));
+  if (results.extra.sound) out.push(...soundSection(results.extra.sound));
   fs.writeFileSync(path.join(dir, name), out.join('\n') + '\n');
 }
 

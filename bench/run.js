@@ -18,6 +18,7 @@ import { measureFirstFrame } from './part-firstframe.js';
 import { measureRefine } from './part-refine.js';
 import { measureElement } from './part-element.js';
 import { measureHandover } from './part-handover.js';
+import { measureSound } from './part-sound.js';
 import { ALL_DEMOS, QUICK_DEMOS, sweepValues } from './plan.js';
 import { checkResults, writeReport } from './report.js';
 
@@ -96,6 +97,7 @@ try {
   if (part('refine')) results.extra.refine = await measureRefine(bench);
   if (part('element')) results.extra.element = await measureElement(bench);
   if (part('handover')) results.extra.handover = await measureHandover(bench);
+  if (part('sound')) results.extra.sound = await measureSound(bench);
 } finally {
   await browser.close();
   await site.close();

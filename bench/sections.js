@@ -332,3 +332,37 @@ export function handoverSection(rows) {
     '',
   ];
 }
+
+/** A Shadertoy program's Sound tab: its cost per second of audio, as `el.audio.samples` draws it. */
+export function soundSection(all) {
+  const rows = all.filter((r) => r.kind !== 'live');
+  const live = all.find((r) => r.kind === 'live');
+  const { blocks, blockSamples, sampleRate } = rows[0];
+  const seconds = blockSamples / sampleRate;
+  return [
+    '## Sound: the Sound tab per second of audio',
+    '',
+    `A Shadertoy program's \`mainSound\` is drawn into a float target ${fmt(Math.sqrt(blockSamples), 0)}² a block at a time (${blockSamples} samples, ${fmt(seconds, 2)} s at ${sampleRate} Hz) and read back (src/element/shadertoySound.js): what \`el.audio.samples\` does, and \`el.record\` and \`raylab render\` for a video's track. Each row is the median of ${blocks} new blocks (the first, which makes the target, untimed), from the call to the samples in hand, over the block's seconds (bench/part-sound.js). SwiftShader draws on the CPU: a GPU takes far less.`,
+    '',
+    '| Sound tab | ms a block | ms a second of audio |',
+    '| --- | --- | --- |',
+    ...rows.map((r) => `| ${r.label} | ${fmt(r.msPerBlock, 0)} | ${fmt(r.msPerSecond, 1)} |`),
+    '',
+    ...(live ? liveSoundText(live) : []),
+  ];
+}
+
+// The live playback: the synth demo's page, its clock running, sound started by a click.
+function liveSoundText(r) {
+  const how = `The live playback (bench/part-sound.js, \`measureLive\`): the synth demo's page at ${r.size.join('×')}, not in capture mode (no \`?t\`: the clock runs and the Image pass draws every frame), clicked so that the SoundPlayer may start its AudioContext, then watched for ${fmt(r.seconds, 0)} s, every ${r.sampleMs} ms: the context's \`currentTime\` against the AudioBuffers queued (each \`AudioBufferSourceNode.start\` and \`stop\` recorded in the page), and the frames drawn. ${r.samples} samples were taken, at most ${fmt(r.longestSampleMs, 0)} ms apart (the page's main thread also draws the frames and the blocks). An underrun is a moment the context's time passes the end of the contiguous audio queued, or a gap over 1 ms between consecutive buffers; the lead is the queued end less the context's time.`;
+  if (!r.started)
+    return [how, '', `No sound played: the AudioContext did not run, or no buffer started (${r.buffers} queued).`, ''];
+  return [
+    how,
+    '',
+    '| seconds played | frames drawn | fps | buffers started | underruns | gaps, total ms | smallest lead, s | click to sound, s |',
+    '| --- | --- | --- | --- | --- | --- | --- | --- |',
+    `| ${fmt(r.secondsPlayed, 1)} | ${r.frames} | ${fmt(r.fps, 1)} | ${r.buffers} | ${r.underruns} | ${fmt(r.gapMs, 0)} | ${r.minLeadSeconds === null ? '–' : fmt(r.minLeadSeconds, 2)} | ${r.startSeconds === null ? '–' : fmt(r.startSeconds, 2)} |`,
+    '',
+  ];
+}

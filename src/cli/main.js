@@ -85,6 +85,7 @@ async function runRender(target, options) {
     frames: options.frames ?? null,
     fps: options.fps,
     packageTransforms: options.transforms !== false,
+    audio: options.audio !== false,
     onProgress: bar(),
   });
   const seconds = ((performance.now() - started) / 1000).toFixed(1);
@@ -208,6 +209,7 @@ function program() {
       parsed((n) => number(n, 'fps', { min: 1 })),
       30,
     )
+    .option('--no-audio', "leave a Shadertoy program's Sound tab out of a video (a GIF or PNG never has it)")
     .addHelpText(
       'after',
       '\nExamples:\n  raylab render primitives --size 3840x2160 --spp 16 -o primitives.png\n  raylab render scene.glsl --frames 0:120 --fps 30 -o loop.webm',

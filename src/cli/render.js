@@ -54,9 +54,10 @@ async function open(browser, target, options) {
  * `raylabRenderWrite(k, position, base64)` as it is encoded (k: the file, 0 but for a
  * sequence's frames), then `raylabRenderClose(k)`. Nothing the size of the file crosses
  * `page.evaluate`. A page whose exporter predates streaming hands its Blobs over whole, then
- * in chunks.
+ * in chunks. A recording of a stage that a <raylab-scene> hosts goes through `el.record`, so
+ * that a Shadertoy program's Sound tab is its track as there; `audio: false` records none.
  */
-async function exportInPage({ kind, options, chunkBytes }) {
+async function exportInPage({ kind, options, chunkBytes, audio }) {
   const base64 = (bytes) =>
     new Promise((resolve, reject) => {
       const reader = new FileReader();
@@ -93,8 +94,12 @@ async function exportInPage({ kind, options, chunkBytes }) {
     await module.recordFrames(stage, { ...settings, onFrame });
     return;
   }
-  const run = kind === 'still' ? module.snapshot : module.record;
-  const blob = await run(stage, { ...settings, onData: writer(0) });
+  const onData = writer(0);
+  const host = scene?.stage === stage && typeof scene.record === 'function' ? scene : null;
+  let blob;
+  if (kind === 'still') blob = await module.snapshot(stage, { ...settings, onData });
+  else if (host) blob = await host.record({ ...settings, onData, ...(audio ? {} : { audio: null }) });
+  else blob = await module.record(stage, { ...settings, onData }); // no element, no Sound tab
   if (blob) await writeBlob(blob, 0);
   await window.raylabRenderClose(0);
 }
@@ -161,10 +166,11 @@ function fileWriter(fileOf, onChunk) {
  * once a frame.
  * @param {string} target a URL, a gallery demo's slug, a .glsl or a Shadertoy .json
  * @param {{ output: string, size: number[], time: number, frame?: number|null, mouse?: number[]|null,
- *   spp: number, quality?: string, frames?: number[]|null, fps: number, chunkBytes?: number,
+ *   spp: number, quality?: string, frames?: number[]|null, fps: number, chunkBytes?: number, audio?: boolean,
  *   onProgress?: (done: number, total: number) => void, onChunk?: (file: string, bytes: number) => void }} options
  *   frame: a still's frame (a Shadertoy program runs its buffers for frames 0..frame); mouse:
- *   the pointer held at X,Y, 0..1 of the image; onChunk: each chunk written
+ *   the pointer held at X,Y, 0..1 of the image; audio: false leaves a Shadertoy program's
+ *   Sound tab out of a video (a GIF or PNG never has it); onChunk: each chunk written
  * @returns {Promise<string[]>} the files written
  */
 export async function render(target, options) {
@@ -199,7 +205,8 @@ export async function render(target, options) {
       video: { ...recording, format, duration: (last - first) / options.fps },
       sequence: { ...recording, duration: (last - first) / options.fps, count: last - first },
     }[sink.kind];
-    await page.evaluate(exportInPage, { kind: sink.kind, options: settings, chunkBytes });
+    const audio = options.audio !== false;
+    await page.evaluate(exportInPage, { kind: sink.kind, options: settings, chunkBytes, audio });
     return files.written;
   } catch (error) {
     // A video or a still cut short is no file; a sequence's frames finished so far are, the one cut short is not.

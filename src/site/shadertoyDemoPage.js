@@ -1,6 +1,7 @@
 import '../element/index.js';
 import { parseCaptureParams } from '../scene/captureParams.js';
 import { demoInfo, infoPanel } from './demoInfo.js';
+import { ExportPanel } from './ExportPanel.js';
 
 /**
  * A gallery demo that is a Shadertoy program (demo.shadertoy, its JSON export): the page
@@ -29,11 +30,25 @@ export function runShadertoyDemo(demo) {
   const ready = scene.ready.then((frame) => {
     errors.push(...frame.errors);
     window.raylab.stage = scene.stage;
+    if (!capture && scene.stage) addExportPanel(scene, demo.name, frame.errors);
     return { ...frame, errors };
   });
   // profile: frame timing for the bench, loaded only when asked for.
   const exporter = () => import('../export/index.js');
   window.raylab = { ready, errors, stage: null, profile: () => import('../runtime/profile.js'), exporter };
+}
+
+/**
+ * The Export panel, as on the other demo pages (bottom right), for the element's stage; its
+ * videos carry the Sound tab (`el.audio`) where the program has one and it compiled (a tab
+ * that failed is among the first frame's errors).
+ */
+function addExportPanel(scene, name, errors) {
+  const holder = document.createElement('div');
+  holder.className = 'quality-panel';
+  document.body.append(holder);
+  const audio = errors.length === 0 ? scene.audio : null;
+  new ExportPanel({ container: holder, stage: scene.stage, name, audio });
 }
 
 function jsonLink(href) {

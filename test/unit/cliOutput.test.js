@@ -131,4 +131,12 @@ describe('raylab render', () => {
     expect(printed).not.toMatch(/1000000000|-5/);
     expect(printed).toContain('page error: \\x1b]0;title\\x07 bad\nsecond line');
   });
+
+  it.each([
+    [[], true],
+    [['--no-audio'], false],
+  ])("%o: a Shadertoy program's Sound tab in the video %s", async (flags, audio) => {
+    await main(['node', 'raylab', 'render', 'x.json', '-o', 'x.webm', ...flags]);
+    expect(calls.render[0].audio).toBe(audio);
+  });
 });
