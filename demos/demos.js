@@ -91,6 +91,13 @@ export const demos = [
     shadertoy: true,
     capture: 'frame=250',
   },
+  {
+    slug: 'synth',
+    title: 'Sound tab',
+    description:
+      'A Shadertoy Sound tab: a four-chord loop played by mainSound and drawn as it plays, oscilloscope and spectrum.',
+    shadertoy: true,
+  },
 ];
 
 /** The demos whose page runs scene.glsl on a Stage (the others are Shadertoy programs). */

@@ -1,0 +1,5 @@
+// A Shadertoy program with a Sound tab: the song is in Common, played by mainSound and drawn by the Image tab.
+import shadertoy from './shader.json';
+import json from './shader.json?url';
+
+export default { name: 'synth', shadertoy, json };
