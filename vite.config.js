@@ -4,19 +4,21 @@ import { fileURLToPath } from 'node:url';
 import { build, defineConfig } from 'vite';
 import { demoPath, demos, pages } from './demos/demos.js';
 import { glslify } from './src/glsl/vitePlugin.js';
-import { demoPageFile, demoPages } from './src/site/demoPages.js';
+import { demoPageFile, demoPages, shellFolders } from './src/site/demoPages.js';
 
 const root = path.dirname(fileURLToPath(import.meta.url));
 
-/** Pages in fixtures/<name>/index.html join the build in test mode only. */
+// The fixtures' scenes (a main.js, no index.html) have the demo shell for a page, as demos do.
+const shellFixtures = shellFolders(root, 'fixtures');
+
+/** Pages in fixtures/<name>/ (their own index.html, or the shell) join the build in test mode only. */
 function fixturePages() {
   const dir = path.join(root, 'fixtures');
   if (!fs.existsSync(dir)) return {};
+  const own = fs.readdirSync(dir).filter((name) => fs.existsSync(path.join(dir, name, 'index.html')));
+  const pages = [...own.map((name) => `fixtures/${name}/`), ...shellFixtures];
   return Object.fromEntries(
-    fs
-      .readdirSync(dir)
-      .filter((name) => fs.existsSync(path.join(dir, name, 'index.html')))
-      .map((name) => [`fixture-${name}`, path.join(dir, name, 'index.html')]),
+    pages.map((page) => [`fixture-${path.basename(page)}`, path.join(root, page, 'index.html')]),
   );
 }
 
@@ -95,7 +97,7 @@ export default defineConfig(({ mode }) =>
     ? elementBuild()
     : {
         base: './',
-        plugins: [demoPages(root), glslify(), demoManifest(), elementModule()],
+        plugins: [demoPages(root, shellFixtures), glslify(), demoManifest(), elementModule()],
         resolve: {
           // The in-page editor's glslify-bundle reads GLSL ES 3.00, as the Node build's does
           // (src/glsl/tokenizerEs300.cjs, which src/glsl/bundle.js installs the same way in Node).

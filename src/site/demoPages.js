@@ -1,3 +1,4 @@
+import fs from 'node:fs';
 import path from 'node:path';
 import { demoPath, demos } from '../../demos/demos.js';
 
@@ -40,18 +41,31 @@ export function demoShell({ shadertoy = false } = {}, { base = '../../' } = {}) 
 export const demoPageFile = (root, slug) => path.join(root, demoPath(slug), 'index.html');
 
 /**
- * The Vite plugin that makes each demo's page from demoShell. In a build, the input
+ * The folders under `dir` (relative to `root`) whose page is the demo shell: each holds a
+ * main.js and no index.html of its own (the test fixtures' scenes). @returns {string[]} as 'fixtures/<name>/'
+ */
+export function shellFolders(root, dir) {
+  const at = (...parts) => path.join(root, dir, ...parts);
+  if (!fs.existsSync(at())) return [];
+  return fs
+    .readdirSync(at())
+    .filter((name) => fs.existsSync(at(name, 'main.js')) && !fs.existsSync(at(name, 'index.html')))
+    .map((name) => `${dir}/${name}/`);
+}
+
+/**
+ * The Vite plugin that makes each demo's page from demoShell, and the page of each folder in
+ * `folders` (paths from `root` such as 'fixtures/empty/', run as a scene demo). In a build, the input
  * demos/<slug>/index.html (listed in vite.config.js) is resolved and loaded here, so Vite's
  * HTML plugin bundles it as though the file were on disk and writes dist/demos/<slug>/index.html.
  * In the dev server, /demos/<slug>/ and /demos/<slug>/index.html answer with the page passed
  * through server.transformIndexHtml (the HMR client, the inline script as a module).
  * @param {string} root the site's root folder
  */
-export function demoPages(root) {
-  const byFile = new Map(demos.map((demo) => [path.normalize(demoPageFile(root, demo.slug)), demo]));
-  const byUrl = new Map(
-    demos.flatMap((demo) => [`/${demoPath(demo.slug)}`, `/${demoPath(demo.slug)}index.html`].map((url) => [url, demo])),
-  );
+export function demoPages(root, folders = []) {
+  const pages = [...demos.map((demo) => ({ ...demo, dir: demoPath(demo.slug) })), ...folders.map((dir) => ({ dir }))];
+  const byFile = new Map(pages.map((page) => [path.normalize(path.join(root, page.dir, 'index.html')), page]));
+  const byUrl = new Map(pages.flatMap((page) => [`/${page.dir}`, `/${page.dir}index.html`].map((url) => [url, page])));
   // In dev, Vite names a page's inline script "\0/demos/<slug>/index.html?html-proxy&index=0.js", as
   // for any page not on disk, and would resolve its relative imports from nowhere: they resolve
   // from the demo's folder here.
@@ -70,7 +84,7 @@ export function demoPages(root) {
       const files = (typeof input === 'string' ? [input] : Object.values(input))
         .filter((file) => !byFile.has(path.normalize(path.resolve(root, file))))
         .map((file) => path.relative(root, path.resolve(root, file)));
-      const scripts = demos.flatMap((demo) => [path.join(demoPath(demo.slug), 'main.js'), pageScript(demo).script]);
+      const scripts = pages.flatMap((page) => [path.join(page.dir, 'main.js'), pageScript(page).script]);
       return { optimizeDeps: { entries: [...new Set([...files, ...scripts])] } };
     },
     resolveId(id, importer) {
@@ -91,7 +105,7 @@ export function demoPages(root) {
         const demo = byUrl.get(url);
         if (!demo) return next();
         try {
-          const page = `/${demoPath(demo.slug)}index.html`;
+          const page = `/${demo.dir}index.html`;
           const html = await server.transformIndexHtml(page, demoShell(demo), req.originalUrl);
           res.setHeader('Content-Type', 'text/html; charset=utf-8');
           res.setHeader('Cache-Control', 'no-cache');

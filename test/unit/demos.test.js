@@ -4,7 +4,7 @@ import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { createServer } from 'vite';
 import { demoPath, demos, pages, sceneDemos } from '../../demos/demos.js';
 import { bundleGlsl } from '../../src/glsl/bundle.js';
-import { demoPageFile, demoPages, demoShell } from '../../src/site/demoPages.js';
+import { demoPageFile, demoPages, demoShell, shellFolders } from '../../src/site/demoPages.js';
 
 const ROOT = path.resolve(import.meta.dirname, '../..');
 
@@ -86,6 +86,14 @@ describe('the demo pages, made from one shell', () => {
     }
     for (const { slug } of pages) expect(plugin.load(demoPageFile(ROOT, slug))).toBe(null);
     expect(plugin.load(path.join(ROOT, 'index.html'))).toBe(null);
+  });
+
+  it("is the page of each fixture scene (a main.js, no index.html), and not of a fixture's own page", () => {
+    const folders = shellFolders(ROOT, 'fixtures');
+    expect(folders.sort()).toEqual(['fixtures/broken-shader/', 'fixtures/depth-range/', 'fixtures/empty/']);
+    const plugin = demoPages(ROOT, folders);
+    for (const folder of folders) expect(plugin.load(path.join(ROOT, folder, 'index.html'))).toBe(demoShell({}));
+    expect(plugin.load(path.join(ROOT, 'fixtures/element/index.html'))).toBe(null);
   });
 
   describe('in the dev server', () => {
