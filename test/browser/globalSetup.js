@@ -11,6 +11,8 @@ export default async function setup(project) {
   const [first] = await browser.pages();
   await (first ?? (await browser.newPage())).goto(KEEP_OPEN_URL);
   process.env.RAYLAB_BROWSER_WS = browser.wsEndpoint();
+  // What raylab render and raylab/testing load into their host page: this build's, not a dist/ a fresh clone lacks.
+  process.env.RAYLAB_ELEMENT ??= site.element;
   project.provide('siteUrl', site.url);
   return async () => {
     await browser.close();
