@@ -110,6 +110,35 @@ function depthRelaxFinding(relax) {
   return `- **Enhanced sphere tracing on the depth-range scene** (hit 0.0003, 1024 steps allowed): ${name(best)} takes ${fmt(best.meanSteps)} mean steps against ${fmt(plain.meanSteps)} for plain, ${pct(saving, 1)} fewer; hit masks differ on ${pct(best.maskDiffVsPlain, 3)} (out of steps: ${pct(best.outOfSteps)} against ${pct(plain.outOfSteps)}); the best fixed, ${name(fixed)}, ${fmt(fixed.meanSteps)} steps (${pct(1 - fixed.meanSteps / plain.meanSteps, 1)} fewer). The claim ${verdict(saving >= 0.2 && best.maskDiffVsPlain <= 0.001)} here.`;
 }
 
+// The presets' front: draft to reference in time (the span) and error (monotone), the
+// floor no preset can go under (balanced without shadow and AO), and the proposed balanced
+// against today's, round by round.
+function presetFindings(slug, rows, row) {
+  const presets = ['draft', 'balanced', 'high', 'reference'].map((name) => row(`preset:${name}`));
+  const [draft, balanced, , reference] = presets;
+  const span = ratio(reference, draft);
+  const monotone = presets.every((p, i) => i === 0 || p.rmse < presets[i - 1].rmse);
+  const lines = [
+    `- **${slug}, the presets' front**: ${presets.map((p) => `${p.label} ${fmt(p.ms)} ms, RMSE ${exp(p.rmse)}`).join('; ')}. Reference over draft, round by round: ${span.text}; balanced over draft ${ratio(balanced, draft).text}. The claim "the presets span at least 4× in time" ${verdict(span.value >= 4)}; "their error falls from draft to reference" ${verdict(monotone)}.`,
+  ];
+  const floor = rows.find((r) => r.id === 'cost:balanced:shading');
+  if (floor)
+    lines.push(
+      `  Balanced without soft shadow and AO (the primary march, the normal and the shading, which the presets' knobs barely move) takes ${ratio(floor, balanced).text} balanced's time, ${ratio(floor, draft).text} draft's.`,
+    );
+  const proposal = rows.find((r) => r.id === 'proposal:balanced');
+  if (proposal) {
+    const speed = ratio(balanced, proposal);
+    const values = Object.entries(proposal.settings.values)
+      .map(([k, v]) => `${k} ${v}`)
+      .join(', ');
+    lines.push(
+      `  The proposed balanced (balanced with ${values}): ${spread(proposal)}, RMSE ${exp(proposal.rmse)} against ${exp(balanced.rmse)}; balanced over it ${speed.text}. The claim "no more error and at least 2× faster" ${verdict(proposal.rmse <= balanced.rmse && speed.value >= 2)}; "no more error and faster" ${verdict(proposal.rmse <= balanced.rmse && speed.value > 1)}.`,
+    );
+  }
+  return lines;
+}
+
 // Adaptive resolution against its target.
 function adaptiveFinding(a) {
   const ok = a.medianMs >= 0.8 * a.targetMs && a.medianMs <= 1.2 * a.targetMs;
@@ -124,6 +153,7 @@ export function findings(results) {
     if (!rows) continue;
     const row = (id) => rowById(rows, id, slug);
     lines.push(
+      ...presetFindings(slug, rows, row),
       ...chapterFindings(slug, rows, row),
       ...relaxationFindings(slug, rows, row),
       ...compileFindings(slug, rows, row),

@@ -37,17 +37,41 @@ export const QUICK_DEMOS = ['csg'];
  */
 export function sweepValues(quick) {
   return quick
-    ? { steps: [48], eps: [0.001], releps: [0.0015], omega: [1.0, 1.3], autoOmega: [1.9] }
+    ? {
+        steps: [48],
+        eps: [0.001],
+        releps: [0.0015],
+        omega: [1.0, 1.3],
+        autoOmega: [1.9],
+        shadow: [16],
+        shadowMin: [0.04],
+        ao: [3],
+        neps: [0.001],
+      }
     : {
         steps: [16, 24, 32, 48, 64, 96, 128, 192, 256],
         eps: [0.01, 0.003, 0.001, 0.0003, 0.0001],
         releps: [0.01, 0.004, 0.0015, 0.0005, 0.0002],
         omega: [1.0, 1.1, 1.2, 1.3, 1.4, 1.6],
         autoOmega: [1.5, 1.9],
+        shadow: [8, 16, 32, 128, 256],
+        shadowMin: [0.002, 0.01, 0.02, 0.04, 0.1],
+        ao: [1, 2, 3, 4, 8],
+        neps: [0.00005, 0.0001, 0.0005, 0.001],
       };
 }
 
-// Steps, hit epsilon (fixed and relative) and over-relaxation, everything else as in balanced.
+/**
+ * A candidate for balanced, set against today's round by round (the findings): the hit at
+ * 0.00002 × t and shadow samples at least 0.04 apart. Measured at 320x180 it has less error
+ * on primitives and csg (RMSE 3.5e-3 and 4.0e-3 against 4.3e-3 and 5.2e-3) in 0.96× and
+ * 0.98× the time; the screenshot goldens of the demos at balanced still pass with it. Not
+ * the default: it is no faster to speak of, and more pixels are off by over 2/255.
+ */
+export const PROPOSED_BALANCED = { eps: 0.00002, shadowmin: 0.04 };
+
+// Steps, hit epsilon (fixed and relative), over-relaxation and the shading's knobs, everything
+// else as in balanced.
 function addSweeps(add, slug, sweeps) {
   for (const steps of sweeps.steps ?? [])
     add(`sweep:steps:${steps}`, `steps ${steps}`, 'sweep-steps', { preset: 'balanced', values: { steps } });
@@ -65,6 +89,19 @@ function addSweeps(add, slug, sweeps) {
       preset: 'balanced',
       values: { omega, autoomega: 0 },
     });
+  // The shading's knobs, everything else as in balanced: soft-shadow steps and their least
+  // step, AO samples and the normal's epsilon.
+  for (const shadow of sweeps.shadow ?? [])
+    add(`sweep:shadow:${shadow}`, `${shadow} shadow steps`, 'sweep-shadow', { preset: 'balanced', values: { shadow } });
+  for (const shadowmin of sweeps.shadowMin ?? [])
+    add(`sweep:shadowmin:${shadowmin}`, `shadow step at least ${shadowmin}`, 'sweep-shadow', {
+      preset: 'balanced',
+      values: { shadowmin },
+    });
+  for (const ao of sweeps.ao ?? [])
+    add(`sweep:ao:${ao}`, `${ao} AO samples`, 'sweep-ao', { preset: 'balanced', values: { ao } });
+  for (const neps of sweeps.neps ?? [])
+    add(`sweep:neps:${neps}`, `normal epsilon ${neps} x t`, 'sweep-neps', { preset: 'balanced', values: { neps } });
   // primitives gives the marcher its runner-up (a bound on the distance to every shape but
   // the nearest), with which omega bounds no automatic step: there the automatic rows
   // march on the scene's distance alone, to show what the runner-up adds.
@@ -142,6 +179,7 @@ export function demoPlan(slug, sweeps) {
   for (const [name, { label, values }] of Object.entries(BASELINES))
     add(`baseline:${name}`, label, 'baseline', { preset: 'balanced', values, defines: NAIVE_SCENE });
   if (SWEEP_DEMOS.includes(slug)) {
+    add('proposal:balanced', 'proposed balanced', 'proposal', { preset: 'balanced', values: PROPOSED_BALANCED });
     addSweeps(add, slug, sweeps);
     addBounds(add, slug);
     addCosts(add);

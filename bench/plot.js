@@ -1,5 +1,7 @@
 // One SVG plot per demo for the report: error against time on log-log axes, the Pareto
-// points ringed and joined, coloured by the kind of row.
+// points ringed and joined, coloured by the kind of row; the default preset marked, and the
+// reference (error 0, off a log axis) as a line at its time.
+import { raymarchQuality } from '../shaders/raymarch/quality.js';
 import { pareto } from './rows.js';
 
 const W = 700;
@@ -12,13 +14,17 @@ const colour = {
   'sweep-eps': '#bcbd22',
   'sweep-releps': '#17becf',
   'sweep-omega': '#9467bd',
+  'sweep-shadow': '#8c564b',
+  'sweep-ao': '#e377c2',
+  'sweep-neps': '#aec7e8',
+  proposal: '#000000',
   uniforms: '#ff7f0e',
   bounds: '#2ca02c',
 };
 
 // Log scales fitted to the points, with a margin so that none sits on an axis.
-function scales(pts) {
-  const xs = pts.map((r) => Math.log10(r.ms));
+function scales(pts, moreMs = []) {
+  const xs = [...pts.map((r) => r.ms), ...moreMs].map((ms) => Math.log10(ms));
   const ys = pts.map((r) => Math.log10(r.rmse));
   const [x0, x1] = [Math.min(...xs) - 0.05, Math.max(...xs) + 0.05];
   const [y0, y1] = [Math.min(...ys) - 0.1, Math.max(...ys) + 0.1];
@@ -49,33 +55,57 @@ function axes(slug, { x0, x1, y0, y1, px, py }) {
   return out;
 }
 
-// The Pareto front as a dashed line, every point (presets and baselines named), and the legend.
-function points(pts, { px, py }) {
+// The default preset's row id (today's default, marked in every plot).
+const DEFAULT_ID = `preset:${raymarchQuality.default}`;
+
+// The Pareto front as a dashed line, every point (presets, baselines and the proposal named,
+// the default preset in a square), the reference's time as a line, and the legend.
+function points(pts, reference, { px, py }) {
   const front = pareto(pts).sort((a, b) => a.ms - b.ms);
   const out = [
     `<polyline fill="none" stroke="#444" stroke-dasharray="4 3" points="${front.map((r) => `${px(r.ms)},${py(r.rmse)}`).join(' ')}"/>`,
   ];
+  if (reference)
+    out.push(
+      `<line x1="${px(reference.ms)}" y1="${m.t}" x2="${px(reference.ms)}" y2="${H - m.b}" stroke="${colour.preset}" stroke-dasharray="2 3"/>`,
+    );
   for (const r of pts) {
     const onFront = front.includes(r);
+    if (r.id === DEFAULT_ID)
+      out.push(
+        `<rect x="${px(r.ms) - 8}" y="${py(r.rmse) - 8}" width="16" height="16" fill="none" stroke="${colour.preset}" stroke-width="2"/>`,
+      );
     out.push(
       `<circle cx="${px(r.ms)}" cy="${py(r.rmse)}" r="${onFront ? 5 : 3.5}" fill="${colour[r.kind] ?? 'black'}" stroke="${onFront ? 'black' : 'none'}"/>`,
     );
-    if (r.kind === 'preset' || r.kind === 'baseline')
-      out.push(`<text x="${px(r.ms) + 7}" y="${py(r.rmse) - 5}">${r.label.split(' (')[0]}</text>`);
+    if (r.kind === 'preset' || r.kind === 'baseline' || r.kind === 'proposal')
+      out.push(
+        `<text x="${px(r.ms) + 9}" y="${py(r.rmse) + (r.kind === 'proposal' ? 16 : -6)}" stroke="white" stroke-width="3" paint-order="stroke"${r.id === DEFAULT_ID ? ' font-weight="bold"' : ''}>${r.label.split(' (')[0]}${r.id === DEFAULT_ID ? ' (default)' : ''}</text>`,
+      );
   }
+  // The reference's label last, over the points' labels.
+  if (reference)
+    out.push(
+      `<text x="${px(reference.ms) - 7}" y="${H - m.b - 4}" transform="rotate(-90 ${px(reference.ms) - 7} ${H - m.b - 4})" fill="${colour.preset}" stroke="white" stroke-width="3" paint-order="stroke">reference (error 0)</text>`,
+    );
   let ly = m.t + 4;
   for (const [kind, c] of Object.entries(colour)) {
     if (!pts.some((r) => r.kind === kind)) continue;
     out.push(`<circle cx="${W - 140}" cy="${ly}" r="4" fill="${c}"/><text x="${W - 132}" y="${ly + 4}">${kind}</text>`);
     ly += 14;
   }
-  out.push(`<text x="${W - 140}" y="${ly + 6}">ringed: Pareto points</text>`, '</svg>');
+  out.push(
+    `<text x="${W - 140}" y="${ly + 6}">ringed: Pareto points</text>`,
+    `<rect x="${W - 145}" y="${ly + 13}" width="10" height="10" fill="none" stroke="${colour.preset}" stroke-width="2"/><text x="${W - 132}" y="${ly + 22}">today's default</text>`,
+    '</svg>',
+  );
   return out;
 }
 
-/** The SVG text of one demo's plot; rows without an error (the reference) are left out. */
+/** The SVG text of one demo's plot; rows without an error (the reference) are a line at their time. */
 export function plot(slug, rows) {
   const pts = rows.filter((r) => r.rmse > 0);
-  const scale = scales(pts);
-  return [...axes(slug, scale), ...points(pts, scale)].join('\n');
+  const reference = rows.find((r) => r.id === 'preset:reference' && r.ms > 0);
+  const scale = scales(pts, reference ? [reference.ms] : []);
+  return [...axes(slug, scale), ...points(pts, reference, scale)].join('\n');
 }

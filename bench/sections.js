@@ -2,7 +2,7 @@
 // baselines, each demo's table and frame-cost table, the depth-range scene's tables and the
 // multipass frame.
 import { raymarchQuality } from '../shaders/raymarch/quality.js';
-import { costBreakdown, exp, fmt, pareto, pct, rowById } from './rows.js';
+import { costBreakdown, exp, fmt, pareto, pct, ratio, rowById } from './rows.js';
 
 const presetText = (p) =>
   `${p.steps} steps, hit ${p.eps}${p.releps ? ' × t' : ''}, ω ${p.omega}${p.autoomega ? ' (automatic, at most)' : ''}, normal epsilon ${p.neps} × t, ${p.shadow} shadow steps, ${p.ao} AO samples`;
@@ -42,7 +42,10 @@ export function presets() {
   return [
     '## Presets',
     '',
-    ...Object.entries(raymarchQuality.presets).map(([name, p]) => `- \`${name}\`: ${presetText(p)}`),
+    ...Object.entries(raymarchQuality.presets).map(
+      ([name, p]) =>
+        `- \`${name}\`${name === raymarchQuality.default ? ' (the default)' : ''}: ${presetText(p)}${p.shadowmin === undefined ? '' : `, shadow samples at least ${p.shadowmin} apart`}`,
+    ),
     '',
   ];
 }
@@ -67,6 +70,24 @@ export function baselines(results) {
 /** One demo's section: its plot, its table of settings (cost rows left out), Pareto points in bold. */
 export function demoSection(slug, rows, plotDir) {
   const out = [`## ${slug}`, '', `![${slug}: error against time](${plotDir}/${slug}.svg)`, ''];
+  // The presets alone: time, its ratio to the default's round by round, and error.
+  const byId = (id) => rows.find((r) => r.id === id);
+  const preset = byId(`preset:${raymarchQuality.default}`);
+  const presetRows = Object.keys(raymarchQuality.presets)
+    .map((name) => byId(`preset:${name}`))
+    .filter(Boolean);
+  const proposal = byId('proposal:balanced');
+  if (preset && presetRows.length) {
+    out.push(
+      `| preset | ms [IQR] | × ${raymarchQuality.default}, round by round | RMSE | off > 2/255 |`,
+      '| --- | --- | --- | --- | --- |',
+    );
+    for (const r of proposal ? [...presetRows, proposal] : presetRows)
+      out.push(
+        `| ${r.label}${r === preset ? ' (default)' : ''} | ${fmt(r.ms)} [${fmt(r.msQ1)}–${fmt(r.msQ3)}] | ${ratio(r, preset).text} | ${exp(r.rmse)} | ${pct(r.offShare)} |`,
+      );
+    out.push('');
+  }
   out.push(
     '| setting | kind | ms [IQR] | GPU ms | mean steps | max steps | out of steps | RMSE | off > 2/255 | mask vs reference |',
     '| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |',
@@ -201,28 +222,40 @@ function pathtraceVerdict([old, ...rows]) {
   ];
 }
 
-/** Page load to the first frame, every demo. */
+/** Page load to the first frame, every demo, split into load, compile and frame. */
 export function firstFrameSection(rows) {
+  const drafts = rows.filter((r) => r.fullMs !== null && r.fullMs !== undefined);
   return [
     '## First frame',
     '',
-    "Page load to `ready` (the first frame on the canvas) at 640×360: `performance.now()` in the page when `window.raylab.ready` resolves, from the navigation's start, the median of three loads with the browser warm. It includes fetching and parsing the page's modules, compiling the shader (on SwiftShader, in software) and drawing one frame, as a visitor opens the page (a running clock).",
+    "Page load to `ready` (the first frame on the canvas) at 640×360, as a visitor opens the page (a running clock): `performance.now()` in the page when `window.raylab.ready` resolves, from the navigation's start, the median of three loads with the browser warm (after an untimed load). It is split in that same load by the runtime's User Timing measures: **compile**, each pass's first compile and link before the frame (`raylab:compile`); **frame**, the first frame that drew the scene, from its draw's start until a 1-pixel read has its pixels (`raylab:frame`); **load**, the rest (fetching and running the page's modules, waiting for a display frame). The three add up to the total. On SwiftShader (ANGLE) a program's pipeline is built at its first draw, so part of the shader's compilation is in the frame, not in compile.",
     '',
-    'Beside it, where the time goes (measured on the last load): the shader compiled afresh (its source with a comment added, so that no cache serves it) and one frame, each waited for; the rest is loading the page and its modules.',
+    '| demo | first frame (ms) | load (ms) | compile (ms) | frame (ms) | most of it |',
+    '| --- | --- | --- | --- | --- | --- |',
+    ...rows.map(
+      (r) =>
+        `| ${r.slug} | ${fmt(r.ms, 0)} | ${fmt(r.loadMs, 0)} | ${fmt(r.compileMs, 0)} | ${fmt(r.frameMs, 0)}${r.fullMs ? ' (draft)' : ''} | ${r.dominant ?? '–'} |`,
+    ),
     '',
-    '| demo | first frame (ms) | compile (ms) | a frame (ms) |',
-    '| --- | --- | --- | --- |',
-    ...rows.map((r) => `| ${r.slug} | ${fmt(r.ms, 0)} | ${fmt(r.compileMs, 0)} | ${fmt(r.frameMs, 0)} |`),
-    '',
+    ...drafts.map(
+      (r) =>
+        `${r.slug}'s first frame is a draft, ${r.draftWidth} pixels wide (a live page only: a capture under a frozen clock draws in full); its first full frame was done ${fmt(r.fullMs, 0)} ms from the navigation's start.`,
+    ),
+    ...(drafts.length ? [''] : []),
     ...firstFrameVerdict(rows),
     '',
   ];
 }
 
 function firstFrameVerdict(rows) {
-  const over = rows.filter((r) => r.ms >= 1000).map((r) => r.slug);
+  const FIRST_FRAME_GOAL_MS = 700; // the issue "first frames under a second", with room to spare
+  const over = rows.filter((r) => r.ms >= FIRST_FRAME_GOAL_MS).map((r) => r.slug);
   const verdict = over.length ? `**does not hold** for ${over.join(', ')}` : '**holds**';
-  return [`The goal "every demo under 1 s" ${verdict}.`, ''];
+  const slowest = rows.reduce((a, b) => (b.ms > a.ms ? b : a));
+  return [
+    `The goal "every demo's first frame under ${FIRST_FRAME_GOAL_MS / 1000} s" ${verdict}; the slowest is ${slowest.slug}, ${fmt(slowest.ms, 0)} ms${slowest.dominant ? `, most of it ${slowest.dominant}` : ''}.`,
+    '',
+  ];
 }
 
 /** Progressive refinement against a fixed 4 samples every frame. */

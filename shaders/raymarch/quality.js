@@ -59,12 +59,24 @@ export const raymarchQuality = {
       max: 0.05,
     },
     { name: 'shadow', label: 'soft-shadow steps', define: 'RAYMARCH_SHADOW_STEPS', type: 'int', min: 0, max: 512 },
+    {
+      name: 'shadowmin',
+      label: 'soft-shadow least step',
+      define: 'RAYMARCH_SHADOW_MIN_STEP',
+      type: 'float',
+      min: 0.0005,
+      max: 0.5,
+    },
     { name: 'ao', label: 'AO samples', define: 'RAYMARCH_AO_SAMPLES', type: 'int', min: 0, max: 32 },
   ],
   presets: {
+    // Cheap: few primary steps and a coarse hit, shadow samples at least 0.2 apart (16 of
+    // them reach past the shapes, where 16 at 0.005 stop short), two AO samples. Under it
+    // lies balanced without shadow and AO (the march, normal and shading: about half of
+    // balanced's time on primitives, bench/REPORT.md), which no preset of these knobs passes.
     draft: {
-      steps: 48,
-      eps: 0.002,
+      steps: 32,
+      eps: 0.004,
       releps: 1,
       omega: 1.9,
       autoomega: 1,
@@ -72,6 +84,7 @@ export const raymarchQuality = {
       maxdist: 60,
       neps: 0.001,
       shadow: 16,
+      shadowmin: 0.2,
       ao: 2,
     },
     balanced: {
@@ -84,6 +97,7 @@ export const raymarchQuality = {
       maxdist: 100,
       neps: 0.0002,
       shadow: 64,
+      shadowmin: 0.005,
       ao: 6,
     },
     high: {
@@ -96,19 +110,28 @@ export const raymarchQuality = {
       maxdist: 100,
       neps: 0.0002,
       shadow: 96,
+      shadowmin: 0.005,
       ao: 7,
     },
-    // Converged: finer than any other setting in every knob, plain sphere tracing.
+    // Converged: plain sphere tracing, each knob refined until refining it further changes
+    // the image by under a tenth of high's error (bench/REPORT.md): the hit at 0.000002 × t
+    // (0.000001 changes it by RMSE 4e-5), shadow samples at least 0.002 apart (0.0002 apart,
+    // with 8 times the samples: 2e-4). The normal's epsilon stays at 0.0002 × t: each halving
+    // changes the image about as much again (RMSE 2e-3 on primitives, 4e-3 to 6e-3 on csg),
+    // so no smaller one is nearer a limit.
+    // AO samples are not refined either: calcAO sums them unnormalized, so more of them darken
+    // the image rather than converge.
     reference: {
-      steps: 1024,
-      eps: 0.00001,
+      steps: 2048,
+      eps: 0.000002,
       releps: 1,
       omega: 1,
       autoomega: 0,
       secant: 0,
       maxdist: 100,
       neps: 0.0002,
-      shadow: 256,
+      shadow: 512,
+      shadowmin: 0.002,
       ao: 8,
     },
   },

@@ -5,6 +5,7 @@ use: float softShadowInBox(vec3 ro, vec3 rd, float tmin, float tmax, float w, ve
   left out, as it cannot shade a point above it
 options:
   - RAYMARCH_SHADOW_STEPS: as softShadow, samples along the shadow ray at most
+  - RAYMARCH_SHADOW_MIN_STEP: as softShadow, the least step between samples
 exact: as softShadow (its samples start where the ray enters the box grown by w * tmax, so they fall elsewhere
   along it than from tmin); 1 without a step where the ray misses that box; needs every shape inside the box
 range: as softShadow; boxHalf > 0

@@ -27,6 +27,7 @@ export class Pass {
     this.source = null;
     this.shapes = new Map();
     this.pending = null; // a source given while the context was lost
+    this.timed = false; // its first link is measured (raylab:compile)
     Object.assign(this, quadScene(quad));
   }
 
@@ -52,7 +53,11 @@ export class Pass {
       uniforms: this.uniforms,
       defines: { ...defines },
     });
+    const started = performance.now();
     const { errors, shapes } = linkMaterial(renderer, this, material, source, this.uniforms);
+    // User Timing, for a page's first frame split into load, compile and frame (bench/part-firstframe.js).
+    if (!this.timed) performance.measure('raylab:compile', { start: started });
+    this.timed = true;
     if (errors.length) {
       material.dispose(); // releases its program: three deletes it once no material uses it
       return errors;

@@ -33,6 +33,7 @@ export class Stage {
     this.onErrors = options.onErrors ?? (() => {});
     this.mouse = new Mouse();
     this.framesDrawn = 0;
+    this.timedFirstFrame = false; // the first frame that draws the scene is measured (raylab:frame)
     this.errors = [];
     this.halted = null; // the error of a draw that threw, until something changes
     this.listeners = new Set(); // onDraw's
@@ -300,6 +301,7 @@ export class Stage {
 
   /** Draws one frame now. */
   draw() {
+    const started = performance.now();
     const reason = this.scheduler.take(this);
     this.timer.begin();
     try {
@@ -314,6 +316,7 @@ export class Stage {
     }
     const { width, height } = this.canvas;
     if (this.pass.material && !this.halted) this.output.present(width, height);
+    if (this.pass.material && !this.halted && !this.timedFirstFrame) this.measureFirstFrame(started);
     this.mouse.frameDrawn();
     this.scheduler.frameDrawn();
     this.framesDrawn += 1;
@@ -349,13 +352,23 @@ export class Stage {
     this.refuse([...others, errorWithoutPlace(message)]);
   }
 
+  /**
+   * The first frame that drew the scene, from the start of its draw to its pixels done: the
+   * User Timing measure `raylab:frame`, beside each pass's first `raylab:compile` (Pass.js),
+   * so that a page's first frame splits into load, compile and frame (bench/part-firstframe.js).
+   */
+  measureFirstFrame(started) {
+    this.timedFirstFrame = true;
+    finish(this.renderer.getContext());
+    performance.measure('raylab:frame', { start: started });
+  }
+
   /** Resolves after the next frame is drawn (and finished: a 1-pixel read waits for the GPU). */
   nextFrame() {
     return new Promise((resolve) => {
       const off = this.onDraw((info) => {
         off();
-        const gl = this.renderer.getContext();
-        gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, new Uint8Array(4));
+        finish(this.renderer.getContext());
         resolve(info);
       });
       this.scheduler.request('requested'); // a frame, not a change: accumulation carries on
@@ -374,4 +387,9 @@ export class Stage {
     this.listeners.clear();
     this.output.dispose();
   }
+}
+
+/** Waits for the GPU to finish the frame: a 1-pixel read (gl.finish returns at once on some drivers, SwiftShader among them). */
+function finish(gl) {
+  gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, new Uint8Array(4));
 }
