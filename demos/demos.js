@@ -36,6 +36,12 @@ export const demos = [
   },
   { slug: 'walker', title: 'Walker', description: 'A figure of capsules and smooth unions walking in place.' },
   {
+    slug: 'city',
+    title: 'City block',
+    description:
+      'A city of 251 shapes given as data, pruned per tile: each pixel evaluates only the shapes its tile can see or be shaded by.',
+  },
+  {
     slug: 'raycast',
     title: 'Ray casting',
     description:

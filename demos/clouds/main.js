@@ -19,4 +19,6 @@ const cloudsQuality = {
   default: 'balanced',
 };
 
-export default { name: 'clouds', fragmentShader, quality: cloudsQuality };
+// Its first frame on a live page is a draft (src/runtime/FirstDraft.js): the balanced march
+// takes most of a second a frame on software GL.
+export default { name: 'clouds', fragmentShader, quality: cloudsQuality, draftFirst: true };

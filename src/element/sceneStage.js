@@ -29,6 +29,8 @@ export function createStage(element, scene, renderer) {
     uniforms: { ...scene.uniforms, ...toy?.uniforms, ...inputs.uniforms },
     glslVersion: scene.glslVersion ?? null,
     accumulate: scene.accumulate ?? null,
+    prepasses: scene.prepasses ?? [],
+    draftFirst: Boolean(scene.draftFirst),
     builtins: toy?.builtins ?? {},
     maxPixelRatio: parseDpr(element.getAttribute('dpr')),
     refine: element.getAttribute('refine') !== 'off', // a still scene gathers jittered samples when idle

@@ -2,10 +2,12 @@ import { Mouse } from './Mouse.js';
 import { Accumulation } from './Accumulation.js';
 import { AdaptiveResolution } from './AdaptiveResolution.js';
 import { Builtins } from './builtins.js';
+import { FirstDraft } from './FirstDraft.js';
 import { FrameTimer } from './FrameTimer.js';
 import { bufferSizeFor, pixelBudget } from './limits.js';
 import { CanvasOutput } from './outputs.js';
 import { Pass } from './Pass.js';
+import { Prepass } from './Prepass.js';
 import { Refiner } from './Refiner.js';
 import { quadGeometry } from './quad.js';
 import { Scheduler } from './Scheduler.js';
@@ -23,7 +25,7 @@ export class Stage {
   /**
    * @param {HTMLCanvasElement} canvas its CSS size sets the frame's size
    * @param {object} options fragmentShader, uniforms, defines, glslVersion, output, accumulate,
-   *   builtins, maxPixelRatio, refine, refinedDefines, onErrors: see docs/runtime.md
+   *   builtins, maxPixelRatio, refine, refinedDefines, prepasses, draftFirst, onErrors: see docs/runtime.md
    */
   constructor(canvas, options) {
     const { fragmentShader, uniforms, defines = {}, glslVersion = null, accumulate = null } = options;
@@ -46,6 +48,8 @@ export class Stage {
     this.adaptive = new AdaptiveResolution(); // always there: setResolutionScale and setAdaptive speak to it
     this.refines = Boolean(options.refine); // a still scene gathers jittered samples when idle
     this.parts = this.ownParts(accumulate);
+    this.parts.unshift(...(options.prepasses ?? []).map((spec) => new Prepass(this, spec))); // before the pass that reads them
+    if (options.draftFirst) this.parts.push(new FirstDraft(this));
     const onFrame = this.output.drawnByOwner ? null : () => this.needsFrame() && this.draw();
     this.scheduler = new Scheduler(canvas, { visible: this.output.startsVisible, onFrame });
     this.clock = this.scheduler.clock;

@@ -27,6 +27,8 @@ export class DemoSource {
       refinedDefines,
       uniforms: { ...this.demo.uniforms, ...inputs.uniforms },
       accumulate: this.demo.accumulate,
+      prepasses: this.demo.prepasses,
+      draftFirst: this.demo.draftFirst,
     };
   }
 

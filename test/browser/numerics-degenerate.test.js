@@ -309,6 +309,8 @@ vec4 kernel(vec4 a, vec4 b, int index) {
 // The demos that read the mouse, at 16 x 9 and 1 x 1, with the pointer far outside the
 // canvas (it keeps moving while a drag is captured): no NaN or Inf in gl_FragColor. The
 // scene's uniforms become globals set by the kernel; its own uniforms take their defaults.
+// A scene with pre-passes (its main.js declares `prepasses`: the city) cannot run alone as a
+// kernel; test/browser/scenes.test.js draws it at the same mice.
 
 const DEMO_UNIFORMS = {
   marching: { showSteps: 0 },
@@ -376,7 +378,8 @@ describe('demos with the mouse outside the canvas and a 1 x 1 canvas', () => {
     .map((d) => d.name)
     .filter((slug) =>
       /uniform\s+vec4\s+mouse/.test(fs.readFileSync(path.join(ROOT, 'demos', slug, 'scene.glsl'), 'utf8')),
-    );
+    )
+    .filter((slug) => !/\bprepasses\s*:/.test(fs.readFileSync(path.join(ROOT, 'demos', slug, 'main.js'), 'utf8')));
 
   it(`no NaN or Inf in any pixel (${slugs.length} demos)`, async () => {
     const bad = [];

@@ -1,11 +1,2 @@
-/** A small seeded PRNG (mulberry32) so that random test inputs are the same every run. */
-export function mulberry32(seed) {
-  let a = seed >>> 0;
-  return () => {
-    a = (a + 0x6d2b79f5) >>> 0;
-    let t = a;
-    t = Math.imul(t ^ (t >>> 15), t | 1);
-    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
-    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
-  };
-}
+/** A small seeded PRNG (mulberry32) so that random test inputs are the same every run: the scene library's. */
+export { seededRandom as mulberry32 } from '../../shaders/scene/sceneData.js';

@@ -1,0 +1,27 @@
+import { DRAFT_SCALE } from './limits.js';
+import { StagePart } from './StagePart.js';
+
+/**
+ * A live page's first frame as a draft, DRAFT_SCALE a side (an eighth of the pixels), for a
+ * scene whose full frame takes most of a second on software GL: the draft shows at once and
+ * the full frame follows at the next display frame. A frozen clock (a capture, ?t= or ?frame=)
+ * draws in full from the first frame, so captures and goldens never see the draft. A scene
+ * asks for it with `draftFirst: true` (docs/runtime.md).
+ */
+export class FirstDraft extends StagePart {
+  constructor(stage) {
+    super();
+    this.stage = stage;
+    this.drafting = true;
+  }
+
+  get scale() {
+    return this.drafting && !this.stage.clock.frozen ? DRAFT_SCALE : 1;
+  }
+
+  draw() {
+    if (this.drafting && !this.stage.clock.frozen) this.stage.invalidate(); // the full frame next
+    this.drafting = false;
+    return false;
+  }
+}

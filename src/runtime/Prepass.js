@@ -1,0 +1,124 @@
+import {
+  FloatType,
+  GLSL3,
+  IntType,
+  NearestFilter,
+  RGBAFormat,
+  RGBAIntegerFormat,
+  UnsignedIntType,
+  WebGLRenderTarget,
+} from 'three';
+import { Pass } from './Pass.js';
+import { StagePart } from './StagePart.js';
+
+/** Target formats a prepass may draw: a float's four channels, or four 32-bit integers (bit masks). */
+const TARGETS = {
+  float: { type: FloatType, format: RGBAFormat, internalFormat: 'RGBA32F' },
+  uint: { type: UnsignedIntType, format: RGBAIntegerFormat, internalFormat: 'RGBA32UI' },
+  int: { type: IntType, format: RGBAIntegerFormat, internalFormat: 'RGBA32I' },
+};
+
+/**
+ * A pass drawn before the scene's, into a small target of its own that the scene's shader
+ * reads as a uniform sampler: a coarse depth (a cone march at 1/8 of the size), or per-tile
+ * bit masks of the shapes that can matter there. It knows nothing of what it computes; the
+ * scene names its shader (or asks for its own shader with more defines: `fromScene`, which
+ * follows the scene's recompiles), the target's size for a frame's and its format.
+ *
+ * The prepass shares the stage's uniform objects (resolution, time, mouse and the scene's
+ * own), so it sees the frame the scene's pass sees, an export's whole image included; it is
+ * drawn again on every changed frame and, if it reads time, on every frame.
+ */
+export class Prepass extends StagePart {
+  /**
+   * @param {import('./Stage.js').Stage} stage
+   * @param {{ uniform: string, fragmentShader?: string, fromScene?: { defines: object },
+   *   size: (width: number, height: number) => [number, number], format?: 'float'|'uint'|'int',
+   *   defines?: object }} spec uniform: the sampler the scene's shader reads; fragmentShader:
+   *   GLSL ES 3.00 declaring its own `out` (uvec4 for uint); fromScene: instead, the scene's own
+   *   shader and defines with these added; size: the target's size for a frame of width × height
+   */
+  constructor(stage, spec) {
+    super();
+    this.stage = stage;
+    this.spec = spec;
+    this.target = null;
+    this.drawn = false;
+    this.compiled = null; // the source and defines last compiled, as a key
+    const glslVersion = spec.fromScene ? stage.pass.glslVersion : GLSL3;
+    this.pass = new Pass({ quad: stage.quad, uniforms: stage.uniforms, defines: spec.defines, glslVersion });
+    stage.uniforms[spec.uniform] ??= { value: null };
+    this.errors = spec.fromScene ? [] : this.compile(spec.fragmentShader, spec.defines ?? {});
+  }
+
+  compile(source, defines) {
+    this.compiled = JSON.stringify([source, defines]);
+    const errors = this.pass.compile(this.stage.renderer, source, defines);
+    for (const error of errors ?? []) console.error(`raylab: prepass ${this.spec.uniform}: ${error.message}`);
+    return errors ?? [];
+  }
+
+  /** A prepass of the scene's own shader follows the scene: compiled again when it is. */
+  follow() {
+    const { source, defines } = this.stage.pass;
+    if (!this.spec.fromScene || source === null) return;
+    const wanted = { ...defines, ...this.spec.fromScene.defines };
+    if (JSON.stringify([source, wanted]) !== this.compiled) this.errors = this.compile(source, wanted);
+  }
+
+  get prepass() {
+    return true;
+  }
+
+  /** Its target's bytes, spread over the frame's pixels (a 16-byte texel per tile of many pixels). */
+  get bytesPerPixel() {
+    const [w, h] = this.spec.size(1024, 1024);
+    return (16 * w * h) / (1024 * 1024);
+  }
+
+  reset() {
+    this.drawn = false;
+  }
+
+  draw(frame) {
+    this.follow();
+    if (!this.pass.material) return false;
+    const [w, h] = this.spec.size(frame.width, frame.height).map((n) => Math.max(1, Math.ceil(n)));
+    const resized = this.fit(w, h);
+    const animated = this.pass.reads(this.stage.builtins.timeNames);
+    if (!resized && this.drawn && !frame.changed && !animated) return false;
+    this.pass.draw(frame.renderer, this.target);
+    frame.renderer.setRenderTarget(null);
+    this.drawn = true;
+    return false;
+  }
+
+  /** A target of w × h (made, or remade at a new size). @returns {boolean} whether it changed */
+  fit(w, h) {
+    if (this.target?.width === w && this.target.height === h) return false;
+    this.target?.dispose();
+    const { type, format, internalFormat } = TARGETS[this.spec.format ?? 'float'];
+    this.target = new WebGLRenderTarget(w, h, {
+      type,
+      format,
+      minFilter: NearestFilter,
+      magFilter: NearestFilter,
+      depthBuffer: false,
+    });
+    this.target.texture.internalFormat = internalFormat;
+    this.stage.uniforms[this.spec.uniform].value = this.target.texture;
+    return true;
+  }
+
+  restore() {
+    this.target?.dispose();
+    this.target = null;
+    this.drawn = false;
+    this.errors = this.pass.relink(this.stage.renderer) ?? [];
+  }
+
+  dispose() {
+    this.target?.dispose();
+    this.pass.dispose();
+  }
+}
