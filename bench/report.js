@@ -11,6 +11,7 @@ import { findings } from './findings.js';
 import { plot } from './plot.js';
 import { checkResults } from './rows.js';
 import { pruneSection } from './section-prune.js';
+import { coneSection } from './section-cone.js';
 import {
   baselines,
   costSection,
@@ -47,6 +48,7 @@ export function writeReport(results, dir, name = 'REPORT.md') {
   if (results.extra.depthRelax) out.push(...depthRelaxSection(results.extra.depthRelax));
   if (results.extra.depthRange) out.push(...depthRangeSection(results.extra.depthRange));
   if (results.extra.prune) out.push(...pruneSection(results.extra.prune));
+  if (results.extra.cone) out.push(...coneSection(results.extra.cone));
   if (results.extra.multipass) out.push(...multipassSection(results.extra.multipass));
   if (results.extra.export) out.push(...exportSection(results.extra.export));
   if (results.extra.pathtrace) out.push(...pathtraceSection(results.extra.pathtrace));

@@ -20,6 +20,7 @@ import { measureElement } from './part-element.js';
 import { measureHandover } from './part-handover.js';
 import { measureSound } from './part-sound.js';
 import { measurePrune } from './part-prune.js';
+import { measureCone } from './part-cone.js';
 import { ALL_DEMOS, QUICK_DEMOS, sweepValues } from './plan.js';
 import { checkResults, writeReport } from './report.js';
 
@@ -91,6 +92,7 @@ try {
   for (const slug of part('demos') ? DEMOS : []) results.demos[slug] = await measureDemo(bench, slug, sweeps);
   if (part('depth')) Object.assign(results.extra, await measureDepth(bench));
   if (part('prune')) results.extra.prune = await measurePrune(bench);
+  if (part('cone')) results.extra.cone = await measureCone(bench);
   if (part('adaptive')) results.extra.adaptive = await measureAdaptive(bench);
   if (part('multipass')) results.extra.multipass = await measureMultipass(bench);
   if (part('export')) results.extra.export = await measureExport(bench);

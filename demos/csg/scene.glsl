@@ -19,6 +19,7 @@ const vec3 SUN = normalize(vec3(-0.5, 0.8, 0.45));
 const float TOP = 1.0; // no shape reaches above this height (the spheres' tops)
 const float PENUMBRA = 0.08; // softShadow's w
 const float FLOOR_Y = -0.8;
+const float FOV = 40.0; // the camera's vertical field of view, degrees
 // The box that holds the three shapes (the union's sphere reaches 1 from each centre).
 const vec3 SHAPES_CENTRE = vec3(0.0, 0.1, 0.0);
 const vec3 SHAPES_HALF = vec3(SPACING + 1.0, 0.9, 1.0);
@@ -71,6 +72,8 @@ vec3 albedo(vec3 p, float id) {
   return vec3(0.25, 0.50, 0.78);
 }
 
+// The cone pre-pass (RAYMARCH_CONE_PASS, main.js) marches each 8 x 8 block's cone for this camera.
+#define RAYMARCH_CONE_FOV FOV
 // SCENE_CLIP chooses renderOnFloor's marching (see above).
 #define RAYMARCH_FLOOR_CLIP SCENE_CLIP
 #pragma glslify: renderOnFloor = require('../../shaders/raymarch/renderOnFloor.glsl', map = sceneSDF, shapes = shapesSDF, sceneId = sceneId, albedo = albedo)
@@ -80,7 +83,7 @@ void main() {
   vec2 m = touched ? mouse.xy / resolution : vec2(0.5, 0.45);
   vec3 target = vec3(0.0, -0.1, 0.0);
   vec3 eye = orbitEye(target, 8.5, (m.x - 0.5) * 3.0, mix(0.05, 1.2, m.y));
-  vec3 rd = cameraRay(lookAt(eye, target, 0.0), gl_FragCoord.xy, resolution, 40.0);
+  vec3 rd = cameraRay(lookAt(eye, target, 0.0), gl_FragCoord.xy, resolution, FOV);
 
   vec4 hit;
   vec3 n;

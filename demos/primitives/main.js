@@ -1,4 +1,7 @@
 import fragmentShader from './scene.glsl';
 import { raymarchQuality } from '../../shaders/raymarch/quality.js';
+import { conePrepass } from '../../shaders/raymarch/conePrepass.js';
 
-export default { name: 'primitives', fragmentShader, quality: raymarchQuality };
+// The cone pre-pass: each 8 × 8 block's conservative start for its primary rays, on by default
+// (the `cone` knob): fewer primary steps and a faster frame, the pre-pass included (bench: the cone part).
+export default { name: 'primitives', fragmentShader, ...conePrepass(raymarchQuality) };

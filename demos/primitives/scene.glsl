@@ -27,6 +27,7 @@ const vec3 SUN = normalize(vec3(-0.6, 0.7, 0.4));
 const float BOUND = 0.75; // every shape fits in a sphere of this radius about its centre
 const float TOP = 1.35; // no shape's bounding sphere reaches above this height
 const float PENUMBRA = 0.06; // softShadow's w
+const float FOV = 45.0; // the camera's vertical field of view, degrees
 // The box that holds every shape, on the floor y = 0: the union of the shapes' own extents
 // (x from the sphere's -3.35 to the octahedron's 3.45, z from the torus's -2.46 to the
 // hexagonal prism's 2.30, y up to the octahedron's 1.2), 0.02 wider each way, and reaching
@@ -129,6 +130,8 @@ vec3 albedo(vec3 p, float id) {
   return mix(vec3(0.35), hue, 0.7);
 }
 
+// The cone pre-pass (RAYMARCH_CONE_PASS, main.js) marches each 8 x 8 block's cone for this camera.
+#define RAYMARCH_CONE_FOV FOV
 // SCENE_CLIP chooses renderOnFloor's marching (see above).
 #define RAYMARCH_FLOOR_CLIP SCENE_CLIP
 #pragma glslify: renderOnFloor = require('../../shaders/raymarch/renderOnFloor.glsl', map = sceneSDF, mapRunnerUp = sceneRunnerUp, shapes = shapesSDF, shapesRunnerUp = shapesRunnerUp, sceneId = sceneId, albedo = albedo)
@@ -138,7 +141,7 @@ void main() {
   vec2 m = touched ? mouse.xy / resolution : vec2(0.5, 0.5);
   vec3 target = vec3(0.0, 0.3, 0.0);
   vec3 eye = orbitEye(target, 7.6, (m.x - 0.5) * 3.0, mix(0.1, 1.3, m.y));
-  vec3 rd = cameraRay(lookAt(eye, target, 0.0), gl_FragCoord.xy, resolution, 45.0);
+  vec3 rd = cameraRay(lookAt(eye, target, 0.0), gl_FragCoord.xy, resolution, FOV);
 
   vec4 hit;
   vec3 n;

@@ -16,6 +16,7 @@ const float PENUMBRA = 0.06; // softShadow's w
 const float STRIDE = 4.2;   // walk-cycle speed, radians per second
 const float THIGH = 0.46;
 const float SHIN = 0.46;
+const float FOV = 42.0; // the camera's vertical field of view, degrees
 
 // Direction of a limb swung forward (+z) by angle a from hanging straight down.
 vec3 swing(float a) {
@@ -56,6 +57,8 @@ float sceneSDF(vec3 p) {
   return sceneId(p).x;
 }
 
+// The cone pre-pass (RAYMARCH_CONE_PASS, main.js) marches each 8 x 8 block's cone for this camera.
+#define RAYMARCH_CONE_FOV FOV
 #pragma glslify: raymarch = require('../../shaders/raymarch/raymarch.glsl', map = sceneSDF)
 #pragma glslify: calcNormal = require('../../shaders/raymarch/calcNormal.glsl', map = sceneSDF)
 #pragma glslify: softShadow = require('../../shaders/raymarch/softShadow.glsl', map = sceneSDF)
@@ -80,12 +83,13 @@ void main() {
   vec2 m = touched ? mouse.xy / resolution : vec2(0.5, 0.42);
   vec3 target = vec3(0.0, 0.85, 0.0);
   vec3 eye = orbitEye(target, 4.2, 1.0 + (m.x - 0.5) * 3.0, mix(-0.05, 1.0, m.y));
-  vec3 rd = cameraRay(lookAt(eye, target, 0.0), gl_FragCoord.xy, resolution, 42.0);
+  vec3 rd = cameraRay(lookAt(eye, target, 0.0), gl_FragCoord.xy, resolution, FOV);
 
   vec3 color = skyColor(rd, SUN);
   vec4 hit = raymarch(eye, rd);
   vec3 n = vec3(0.0);
-  if (hit.z > 0.5) {
+  // The cone pre-pass wants the depth alone (debugView writes it): no shading.
+  if (RAYMARCH_CONE_PASS == 0 && hit.z > 0.5) {
     vec3 p = eye + rd * hit.x;
     n = calcNormal(p, RAYMARCH_NORMAL_EPSILON * hit.x);
     // Past the height where h >= TOP - y >= PENUMBRA * t, nothing can shade the ray: stop there.

@@ -68,6 +68,9 @@ export const raymarchQuality = {
       max: 0.5,
     },
     { name: 'ao', label: 'AO samples', define: 'RAYMARCH_AO_SAMPLES', type: 'int', min: 0, max: 32 },
+    // Not in these presets: a demo that declares the cone pre-pass (conePrepass.js) adds it to
+    // its own copy, on where it pays (bench/part-cone.js); elsewhere it would read nothing.
+    { name: 'cone', label: 'start at the cone pre-pass', define: 'RAYMARCH_CONE_START', type: 'bool' },
   ],
   presets: {
     // Cheap: few primary steps and a coarse hit, shadow samples at least 0.2 apart (16 of

@@ -13,6 +13,8 @@ options:
   - RAYMARCH_AUTO_OMEGA: as raymarchSpan, omega from the slope
   - RAYMARCH_HIT_SECANT: as raymarchSpan, the hit refined along the slope
   - RAYMARCH_RUNNER_UP: as raymarchSpan, relaxed steps capped by the runner-up
+  - RAYMARCH_CONE_PASS: 0, 1: the cone pre-pass: raymarchConePass over that span instead (its start t)
+  - RAYMARCH_CONE_START: as raymarchConeStart, the march starts at the cone pre-pass's depth
 exact: as raymarchSpan (needs map to be a distance bound)
 returns: vec4(t, steps taken, status, last distance); status 1 hit, 0 passed RAYMARCH_MAX_DIST (a miss), -1 ran
   out of steps
@@ -25,11 +27,20 @@ source: Hart, "Sphere tracing", The Visual Computer 12 (1996); see raymarchSpan.
 #ifndef RAYMARCH_MIN_DIST
 #define RAYMARCH_MIN_DIST 0.0
 #endif
+#ifndef RAYMARCH_CONE_PASS
+#define RAYMARCH_CONE_PASS 0
+#endif
 
 #pragma glslify: raymarchSpan = require('./raymarchSpan.glsl', map = map, mapRunnerUp = mapRunnerUp)
+#pragma glslify: raymarchConePass = require('./raymarchConePass.glsl', map = map)
+#pragma glslify: raymarchConeStart = require('./raymarchConeStart.glsl')
 
 vec4 raymarch(vec3 ro, vec3 rd) {
-  return raymarchSpan(ro, rd, float(RAYMARCH_MIN_DIST), float(RAYMARCH_MAX_DIST));
+#if RAYMARCH_CONE_PASS
+  return raymarchConePass(ro, rd, float(RAYMARCH_MIN_DIST), float(RAYMARCH_MAX_DIST));
+#else
+  return raymarchSpan(ro, rd, raymarchConeStart(float(RAYMARCH_MIN_DIST)), float(RAYMARCH_MAX_DIST));
+#endif
 }
 
 #pragma glslify: export(raymarch)

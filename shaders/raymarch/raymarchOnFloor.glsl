@@ -14,6 +14,8 @@ options:
   - RAYMARCH_AUTO_OMEGA: as raymarchSpan, omega from the slope
   - RAYMARCH_HIT_SECANT: as raymarchSpan, the hit refined along the slope
   - RAYMARCH_RUNNER_UP: as raymarchSpan, relaxed steps capped by the runner-up
+  - RAYMARCH_CONE_PASS: 0, 1: the cone pre-pass: raymarchConePass of map (a bound everywhere) from RAYMARCH_MIN_DIST
+  - RAYMARCH_CONE_START: as raymarchConeStart, the march starts at the cone pre-pass's depth
 exact: inside the box as raymarchSpan; the floor hit is the ray-plane intersection, exact up to rounding; needs
   every shape inside the box (map is never read outside it) and map a distance bound inside it
 returns: vec4(t, steps taken, status, last distance) as raymarch; status 1 a shape or the floor (last distance 0
@@ -28,17 +30,26 @@ source: Hart, "Sphere tracing" (1996); bounding the march by the scene's box and
 #ifndef RAYMARCH_MIN_DIST
 #define RAYMARCH_MIN_DIST 0.0
 #endif
+#ifndef RAYMARCH_CONE_PASS
+#define RAYMARCH_CONE_PASS 0
+#endif
 
 #pragma glslify: raymarchSpan = require('./raymarchSpan.glsl', map = map, mapRunnerUp = mapRunnerUp)
 #pragma glslify: intersectBox = require('../trace/intersectBox.glsl')
+#pragma glslify: raymarchConePass = require('./raymarchConePass.glsl', map = map)
+#pragma glslify: raymarchConeStart = require('./raymarchConeStart.glsl')
 
 vec4 raymarchOnFloor(vec3 ro, vec3 rd, float floorY, vec3 boxCentre, vec3 boxHalf) {
   float far = float(RAYMARCH_MAX_DIST);
+#if RAYMARCH_CONE_PASS
+  // The box entry differs ray by ray across the block: the cone starts where they all do.
+  return raymarchConePass(ro, rd, float(RAYMARCH_MIN_DIST), far);
+#endif
   // Where the ray meets the floor; past the far limit when it rises or runs level.
   float tFloor = rd.y < 0.0 ? (floorY - ro.y) / rd.y : 2.0 * far + 1.0;
   vec3 face;
   vec2 span = intersectBox(ro, rd, boxCentre, boxHalf, face); // (-1, -1) on a miss
-  float tStart = max(span.x, float(RAYMARCH_MIN_DIST));
+  float tStart = max(span.x, raymarchConeStart(float(RAYMARCH_MIN_DIST)));
   float tEnd = min(min(span.y, tFloor), far);
   vec4 hit = vec4(far, 0.0, 0.0, far);
   if (span.y >= 0.0 && tStart <= tEnd) hit = raymarchSpan(ro, rd, tStart, tEnd);

@@ -8,6 +8,7 @@ use: vec3 renderOnFloor(vec3 eye, vec3 rd, vec3 sun, float penumbra, float floor
 options:
   - RAYMARCH_FLOOR_CLIP: 1, 1 marches only the box and hits the floor analytically; 0 marches it all
   - RAYMARCH_NORMAL_EPSILON: 0.0005, as calcNormal's: the normal's step per unit of hit distance
+  - RAYMARCH_CONE_PASS: 0, 1: the cone pre-pass: the march alone, no shading (debugView writes its depth)
 exact: as raymarchOnFloor (clipped) or raymarch; needs every shape inside the box and below top
 returns: linear colour; hit as raymarch returns it and n the surface normal (0 on a miss) for debugView
 range: |rd| = 1; eye above the floor; sun.y > penumbra; fog >= 0 (the density of exp(-fog t^2))
@@ -18,6 +19,9 @@ source: shading as https://iquilezles.org/articles/outdoorslighting/; the clippi
 #endif
 #ifndef RAYMARCH_NORMAL_EPSILON
 #define RAYMARCH_NORMAL_EPSILON 0.0005
+#endif
+#ifndef RAYMARCH_CONE_PASS
+#define RAYMARCH_CONE_PASS 0
 #endif
 
 #pragma glslify: raymarch = require('./raymarch.glsl', map = map, mapRunnerUp = mapRunnerUp)
@@ -38,7 +42,7 @@ vec3 renderOnFloor(vec3 eye, vec3 rd, vec3 sun, float penumbra, float floorY, fl
   hit = raymarch(eye, rd);
 #endif
   n = vec3(0.0);
-  if (hit.z > 0.5) {
+  if (RAYMARCH_CONE_PASS == 0 && hit.z > 0.5) {
     vec3 p = eye + rd * hit.x;
     float id = sceneId(p).y;
     // Past the height where h >= top - y >= penumbra * t, nothing can shade the ray: stop there.

@@ -70,6 +70,11 @@ export class Prepass extends StagePart {
     return true;
   }
 
+  /** Drawn once per change, not per sample: what it writes holds for every jittered sample of a pixel, unless it reads time. */
+  get refinable() {
+    return !this.pass.reads(this.stage.builtins.timeNames);
+  }
+
   /** Its target's bytes, spread over the frame's pixels (a 16-byte texel per tile of many pixels). */
   get bytesPerPixel() {
     const [w, h] = this.spec.size(1024, 1024);
@@ -82,7 +87,8 @@ export class Prepass extends StagePart {
 
   draw(frame) {
     this.follow();
-    if (!this.pass.material) return false;
+    // Nothing to draw for a scene that does not read it (a knob turned off).
+    if (!this.pass.material || !this.stage.pass.reads([this.spec.uniform])) return false;
     const [w, h] = this.spec.size(frame.width, frame.height).map((n) => Math.max(1, Math.ceil(n)));
     const resized = this.fit(w, h);
     const animated = this.pass.reads(this.stage.builtins.timeNames);

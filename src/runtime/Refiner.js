@@ -46,10 +46,14 @@ export class Refiner extends StagePart {
     this.framesAtCount = 0;
   }
 
-  /** Whether the stage's scene is one to refine: no other part gathers samples or draws first, and nothing animates. */
+  /**
+   * Whether the stage's scene is one to refine: every other part is refinable (none gathers
+   * samples, and what any draws first holds for every sample, as a still Prepass's does), and
+   * nothing animates.
+   */
   get active() {
     const { stage } = this;
-    const alone = stage.parts.every((p) => p === this || (!p.prepass && p.sampling(false) === null));
+    const alone = stage.parts.every((p) => p === this || p.refinable);
     return alone && stage.pass.source !== null && !stage.animated;
   }
 

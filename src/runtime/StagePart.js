@@ -28,6 +28,14 @@ export class StagePart {
     return false;
   }
 
+  /**
+   * Whether a still scene may refine with this part in the list: what it draws holds for every
+   * jittered sample of a pixel, and it gathers no samples of its own.
+   */
+  get refinable() {
+    return !this.prepass && this.sampling(false) === null;
+  }
+
   /** The fraction of each side the frame is drawn at, for this part (a draft while dragged, adaptive resolution). */
   get scale() {
     return 1;

@@ -62,6 +62,8 @@ describe('the Vite glslify plugin', () => {
       'shaders/sdf/sdSphere.glsl',
       'shaders/raymarch/raymarch.glsl',
       'shaders/raymarch/raymarchSpan.glsl',
+      'shaders/raymarch/raymarchConePass.glsl',
+      'shaders/raymarch/raymarchConeStart.glsl',
     ]);
     const mod = await import(
       `data:text/javascript,${encodeURIComponent(result.code.replace(/if \(import\.meta\.hot\)[\s\S]*$/, ''))}`
@@ -72,6 +74,8 @@ describe('the Vite glslify plugin', () => {
       'shaders/sdf/sdSphere.glsl',
       'shaders/raymarch/raymarch.glsl',
       'shaders/raymarch/raymarchSpan.glsl',
+      'shaders/raymarch/raymarchConePass.glsl',
+      'shaders/raymarch/raymarchConeStart.glsl',
     ]);
     expect(result.code).toContain('import.meta.hot.accept');
   });
