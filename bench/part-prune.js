@@ -55,11 +55,15 @@ export async function measurePrune(bench) {
     await keepVariant(page, setting.key);
     rows.push({ id: `prune:${setting.key}`, key: setting.key, label: setting.label, ...counts, image });
   }
-  const times = await timeRounds(
-    page,
-    SETTINGS.map((s) => s.key),
-    { rounds: bench.rounds, frames: bench.draws },
-  );
+  // Fewer rounds than the other parts, one call each (a frame with every shape takes seconds at
+  // the bench's size, past a page call's time limit over several rounds), the order rotated.
+  const keys = SETTINGS.map((s) => s.key);
+  const times = Object.fromEntries(keys.map((k) => [k, { ms: [] }]));
+  for (let r = 0; r < Math.min(bench.rounds, 4); r++) {
+    const order = [...keys.slice(r % keys.length), ...keys.slice(0, r % keys.length)];
+    const round = await timeRounds(page, order, { rounds: 1, frames: 1 });
+    for (const k of keys) times[k].ms.push(...round[k].ms);
+  }
   await releaseVariants(page);
   const prepassMs = median(await page.evaluate(timePrepasses, bench.quick ? 3 : 9));
   await page.close();

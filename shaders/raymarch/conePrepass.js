@@ -25,6 +25,7 @@ export function conePrepass(quality, { block = 8, on = true } = {}) {
         fromScene: { defines: { RAYMARCH_CONE_PASS: '1' } },
         size: (width, height) => [Math.ceil(width / block), Math.ceil(height / block)],
         format: 'float',
+        optional: true, // the scene starts at tmin without it: a first frame need not wait for its compile
       },
     ],
   };

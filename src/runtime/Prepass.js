@@ -34,9 +34,12 @@ export class Prepass extends StagePart {
    * @param {import('./Stage.js').Stage} stage
    * @param {{ uniform: string, fragmentShader?: string, fromScene?: { defines: object },
    *   size: (width: number, height: number) => [number, number], format?: 'float'|'uint'|'int',
-   *   defines?: object }} spec uniform: the sampler the scene's shader reads; fragmentShader:
-   *   GLSL ES 3.00 declaring its own `out` (uvec4 for uint); fromScene: instead, the scene's own
-   *   shader and defines with these added; size: the target's size for a frame of width × height
+   *   defines?: object, optional?: boolean }} spec uniform: the sampler the scene's shader reads;
+   *   fragmentShader: GLSL ES 3.00 declaring its own `out` (uvec4 for uint); fromScene: instead,
+   *   the scene's own shader and defines with these added; size: the target's size for a frame
+   *   of width × height; optional: it only speeds the scene up (the scene's pass does without
+   *   it), so a live page's first frame does not wait for its compile: it starts from the second
+   *   (a frozen clock, a capture, draws it from the first, so that every frame is the same)
    */
   constructor(stage, spec) {
     super();
@@ -86,6 +89,7 @@ export class Prepass extends StagePart {
   }
 
   draw(frame) {
+    if (this.spec.optional && this.stage.framesDrawn === 0 && !frame.frozen) return false;
     this.follow();
     // Nothing to draw for a scene that does not read it (a knob turned off).
     if (!this.pass.material || !this.stage.pass.reads([this.spec.uniform])) return false;
