@@ -201,3 +201,24 @@ async function pageTimeRounds(ids, rounds, frames) {
   stage.invalidate();
   return out;
 }
+
+/** Every pre-pass of the page's stage drawn `draws` times, each time waited for by a 1-pixel read: ms per draw. */
+export async function timePrepasses(page, draws) {
+  return page.evaluate(pagePrepassTimes, draws);
+}
+
+// timePrepasses' loop, run in the page.
+async function pagePrepassTimes(draws) {
+  const { stage } = window.raylab;
+  const gl = stage.renderer.getContext();
+  const pixel = new Uint8Array(4);
+  const times = [];
+  for (let k = 0; k < draws; k++) {
+    const started = performance.now();
+    for (const part of stage.parts.filter((p) => p.prepass)) part.pass.draw(stage.renderer, part.target);
+    stage.renderer.setRenderTarget(null);
+    gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, pixel);
+    times.push(performance.now() - started);
+  }
+  return times;
+}

@@ -6,7 +6,16 @@
 // pre-pass's own time and its steps a block. demos/city is not here: it has a start depth of
 // its own (CITY_START, from its tile pre-pass) and marches raymarchSpan directly, so the cone
 // chunks do not start its rays.
-import { configure, imageError, keepVariant, readFloats, releaseVariants, stepStats, timeRounds } from './measure.js';
+import {
+  configure,
+  imageError,
+  keepVariant,
+  readFloats,
+  releaseVariants,
+  stepStats,
+  timePrepasses,
+  timeRounds,
+} from './measure.js';
 import { median, quantile } from '../src/runtime/stats.js';
 
 export const CONE_DEMOS = ['primitives', 'csg', 'walker'];
@@ -26,28 +35,16 @@ async function settle(page, settings) {
   });
 }
 
-// In the page: the median ms of drawing the pre-passes, each draw waited for, and the cone
-// target read back: its mean steps a block and mean start.
-async function prepassStats(draws) {
+// In the page: the cone target read back, its mean steps a block.
+function coneStats() {
   const { stage } = window.raylab;
-  const gl = stage.renderer.getContext();
-  const prepasses = stage.parts.filter((p) => p.prepass);
-  const pixel = new Uint8Array(4);
-  const times = [];
-  for (let k = 0; k < draws; k++) {
-    const started = performance.now();
-    for (const part of prepasses) part.pass.draw(stage.renderer, part.target);
-    stage.renderer.setRenderTarget(null);
-    gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, pixel);
-    times.push(performance.now() - started);
-  }
-  const { target } = prepasses[0];
+  const { target } = stage.parts.find((p) => p.prepass);
   const data = new Float32Array(target.width * target.height * 4);
   stage.renderer.readRenderTargetPixels(target, 0, 0, target.width, target.height, data);
   stage.renderer.setRenderTarget(null);
   let steps = 0;
   for (let i = 0; i < data.length; i += 4) steps += data[i + 1];
-  return { times, blocks: data.length / 4, stepsPerBlock: steps / (data.length / 4) };
+  return { blocks: data.length / 4, stepsPerBlock: steps / (data.length / 4) };
 }
 
 async function measureOne(bench, slug) {
@@ -68,7 +65,7 @@ async function measureOne(bench, slug) {
     { rounds: bench.rounds, frames: bench.draws },
   );
   await releaseVariants(page);
-  const pre = await page.evaluate(prepassStats, bench.quick ? 3 : 9);
+  const pre = { times: await timePrepasses(page, bench.quick ? 3 : 9), ...(await page.evaluate(coneStats)) };
   const pixels = bench.size[0] * bench.size[1];
   await page.close();
   const off = rows[0];

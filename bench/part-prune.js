@@ -5,7 +5,15 @@
 // without the start depth. Per setting: ms (the scene's pass, timed interleaved), the shapes
 // evaluated per map() call and map() calls per pixel (the demo's CITY_COUNT view), and the
 // image against pruning off; then the pre-passes' own time (drawn once per change).
-import { configure, imageError, keepVariant, readFloats, releaseVariants, timeRounds } from './measure.js';
+import {
+  configure,
+  imageError,
+  keepVariant,
+  readFloats,
+  releaseVariants,
+  timePrepasses,
+  timeRounds,
+} from './measure.js';
 import { median } from '../src/runtime/stats.js';
 
 const SETTINGS = [
@@ -25,23 +33,6 @@ function countStats(floats) {
     calls += n;
   }
   return { shapesPerCall: calls ? shapes / calls : 0, callsPerPixel: calls / (floats.length / 4) };
-}
-
-// In the page: the median ms of drawing every pre-pass, each draw waited for.
-async function timePrepasses(draws) {
-  const { stage } = window.raylab;
-  const gl = stage.renderer.getContext();
-  const prepasses = stage.parts.filter((p) => p.prepass);
-  const pixel = new Uint8Array(4);
-  const times = [];
-  for (let k = 0; k < draws; k++) {
-    const started = performance.now();
-    for (const part of prepasses) part.pass.draw(stage.renderer, part.target);
-    stage.renderer.setRenderTarget(null);
-    gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, pixel);
-    times.push(performance.now() - started);
-  }
-  return times;
 }
 
 export async function measurePrune(bench) {
@@ -65,7 +56,7 @@ export async function measurePrune(bench) {
     for (const k of keys) times[k].ms.push(...round[k].ms);
   }
   await releaseVariants(page);
-  const prepassMs = median(await page.evaluate(timePrepasses, bench.quick ? 3 : 9));
+  const prepassMs = median(await timePrepasses(page, bench.quick ? 3 : 9));
   await page.close();
   const off = rows[0];
   const out = rows.map(({ image, ...row }) => {
