@@ -45,12 +45,16 @@ float counted(uvec4 mask[SCENE_GROUPS]) {
   return float(n);
 }
 
+// One map() call with this mask, counted for the CITY_COUNT view.
+#if CITY_COUNT
+#define COUNT_CALL(mask) evaluated += counted(mask); calls += 1.0
+#else
+#define COUNT_CALL(mask)
+#endif
+
 // The shapes alone: every march but the floor's is of them (the floor is hit analytically).
 float shapesNear(vec3 p) {
-#if CITY_COUNT
-  evaluated += counted(nearMask);
-  calls += 1.0;
-#endif
+  COUNT_CALL(nearMask);
   return sceneNearest(p, sceneShapes, nearMask, vec2(1e10, 0.0)).x;
 }
 
@@ -61,10 +65,7 @@ float sceneSDF(vec3 p) {
 
 // The floor cannot shade a point above it: shadow rays march the shapes of the shadow mask.
 float shadowSDF(vec3 p) {
-#if CITY_COUNT
-  evaluated += counted(shadowMask);
-  calls += 1.0;
-#endif
+  COUNT_CALL(shadowMask);
   return sceneNearest(p, sceneShapes, shadowMask, vec2(1e10, 0.0)).x;
 }
 

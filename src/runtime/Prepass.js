@@ -47,7 +47,7 @@ export class Prepass extends StagePart {
     this.spec = spec;
     this.target = null;
     this.drawn = false;
-    this.compiled = null; // the source and defines last compiled, as a key
+    this.followed = null; // the scene's source and defines (its objects) the last fromScene compile was of
     const glslVersion = spec.fromScene ? stage.pass.glslVersion : GLSL3;
     this.pass = new Pass({ quad: stage.quad, uniforms: stage.uniforms, defines: spec.defines, glslVersion });
     stage.uniforms[spec.uniform] ??= { value: null };
@@ -55,18 +55,21 @@ export class Prepass extends StagePart {
   }
 
   compile(source, defines) {
-    this.compiled = JSON.stringify([source, defines]);
     const errors = this.pass.compile(this.stage.renderer, source, defines);
     for (const error of errors ?? []) console.error(`raylab: prepass ${this.spec.uniform}: ${error.message}`);
     return errors ?? [];
   }
 
-  /** A prepass of the scene's own shader follows the scene: compiled again when it is. */
+  /**
+   * A prepass of the scene's own shader follows the scene: compiled again when it is (the
+   * scene's pass takes a new defines object on each compile, so a reference check suffices).
+   */
   follow() {
     const { source, defines } = this.stage.pass;
     if (!this.spec.fromScene || source === null) return;
-    const wanted = { ...defines, ...this.spec.fromScene.defines };
-    if (JSON.stringify([source, wanted]) !== this.compiled) this.errors = this.compile(source, wanted);
+    if (this.followed?.source === source && this.followed.defines === defines) return;
+    this.followed = { source, defines };
+    this.errors = this.compile(source, { ...defines, ...this.spec.fromScene.defines });
   }
 
   get prepass() {
