@@ -131,6 +131,7 @@ float sceneLightPdf(vec3 p, vec3 wi, float t, int lightId) {
 }
 
 #pragma glslify: pathTrace = require('../../shaders/path/pathTrace.glsl', intersect = sceneIntersect, material = sceneMaterial, environment = sceneEnvironment, sampleLight = sceneSampleLight, lightPdf = sceneLightPdf)
+#pragma glslify: pathGuide = require('../../shaders/path/pathGuide.glsl', intersect = sceneIntersect, material = sceneMaterial)
 
 void main() {
   bool touched = any(notEqual(mouse, vec4(0.0)));
@@ -138,6 +139,11 @@ void main() {
   vec3 target = vec3(0.0, 1.0, 0.0);
   vec3 eye = orbitEye(target, 3.9, (m.x - 0.5) * 0.6, (m.y - 0.5) * 0.4);
   mat3 camera = lookAt(eye, target, 0.0);
+#ifdef RAYLAB_GUIDE
+  // The denoiser's guide: the pixel centre's first non-delta hit.
+  gl_FragColor = pathGuide(eye, cameraRay(camera, gl_FragCoord.xy, resolution, 40.0));
+  return;
+#endif
   vec3 sum = vec3(0.0);
   for (int s = 0; s < PATH_SAMPLES; s++) {
     uint rng = randomSeed(uvec2(gl_FragCoord.xy), uint(samples + s));
@@ -146,12 +152,12 @@ void main() {
     vec2 jitter, uLight, uBsdf;
     kroneckerSample(uint(samples + s), randomSeed(uvec2(gl_FragCoord.xy), 0xffffffffu), jitter, uLight, uBsdf);
     vec3 rd = cameraRay(camera, gl_FragCoord.xy + jitter - 0.5, resolution, 40.0);
-    sum += pathTrace(eye, rd, rng, vec4(uLight, uBsdf));
+    sum += pathTrace(eye, rd, rng, vec4(uLight, uBsdf), float(samples + s));
 #else
     // Jitter within the pixel: the accumulation is also the antialiasing.
     vec2 jitter = vec2(random01(rng), random01(rng)) - 0.5;
     vec3 rd = cameraRay(camera, gl_FragCoord.xy + jitter, resolution, 40.0);
-    sum += pathTrace(eye, rd, rng);
+    sum += pathTrace(eye, rd, rng, vec4(-1.0), float(samples + s));
 #endif
   }
   gl_FragColor = vec4(sum, float(PATH_SAMPLES));

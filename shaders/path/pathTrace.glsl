@@ -1,8 +1,8 @@
 /*
-description: Monte Carlo path tracing of one camera ray: diffuse, mirror and glass, next-event estimation, optional MIS
+description: Monte Carlo path tracing of one camera ray: diffuse, mirror, glass, rough metal; NEE, MIS, regularisation
 use: vec3 pathTrace(vec3 ro, vec3 rd, inout uint rng)
   bound at require time: float intersect(vec3 ro, vec3 rd, out vec3 n, out int id): nearest t > 0 (or -1), its normal
-  void material(int id, vec3 p, out vec3 albedo, out vec3 emission, out int kind): 0 diffuse, 1 mirror, 2 glass
+  void material(int id, vec3 p, out vec3 albedo, out vec3 emission, out int kind): 0 diffuse, 1 mirror, 2 glass, 3 metal
   vec3 environment(vec3 rd): the radiance of rays that escape
   vec3 sampleLight(vec3 p, vec2 u, out vec3 wi, out float dist, out int lightId): radiance / solid-angle pdf
   float lightPdf(vec3 p, vec3 wi, float t, int lightId), with PATH_MIS: sampleLight's pdf of wi, light at t
@@ -13,16 +13,25 @@ options:
   - PATH_MIS: 0, with NEE, weigh light and BSDF samples of the sampled light by the power heuristic
   - PATH_CLAMP: 0.0, luminance cap of each contribution after the first bounce (0: none; biased)
   - PATH_IOR: 1.5, the glass's index of refraction
-exact: unbiased but for the bounce limit (paths longer than PATH_MAX_BOUNCES are cut), PATH_CLAMP and float32
-  rounding
+  - PATH_ROUGH: 0, material() has a last `out float roughness` (GGX alpha = roughness^2; else metal's is 0.5)
+  - PATH_REGULARISE: 0.0, spread (radians) of the lobe replacing a mirror or glass-exit bounce after a scattering one
+  - PATH_REGULARISE_HOLD: 64.0, the spread is PATH_REGULARISE (1 + sampleIndex / PATH_REGULARISE_HOLD)^(-1/6)
+exact: unbiased but for the bounce limit, PATH_CLAMP, PATH_REGULARISE (consistent: its bias vanishes as samples
+  grow when sampleIndex counts them) and float32 rounding
 returns: the radiance estimate of one sample (linear)
-range: |rd| = 1; rng from randomSeed. pathTrace(ro, rd, rng, vec4 first) takes the first diffuse hit's light and
-  BSDF samples from first.xy and first.zw, in [0, 1) (stratified, e.g. kroneckerSample's), and the rest from rng
-source: Kajiya, "The Rendering Equation", SIGGRAPH 1986; Pharr, Jakob and Humphreys, Physically Based Rendering,
-  3rd ed., ch. 14; Veach and Guibas, "Optimally Combining Sampling Techniques for Monte Carlo Rendering", 1995
+range: |rd| = 1; rng from randomSeed. pathTrace(ro, rd, rng, vec4 first) takes the first scattering hit's light and
+  BSDF samples from first.xy and first.zw in [0, 1) (e.g. kroneckerSample's), the rest from rng;
+  pathTrace(ro, rd, rng, first, float sampleIndex) also says which sample of the pixel this is (first.x < 0: rng)
+source: Kajiya, "The Rendering Equation", SIGGRAPH 1986; Veach and Guibas, "Optimally Combining Sampling Techniques
+  for Monte Carlo Rendering", 1995; Kaplanyan and Dachsbacher, "Path Space Regularization for Holistic and Robust
+  Light Transport", Computer Graphics Forum 32(2), 2013
 */
 #pragma glslify: cosineSampleHemisphere = require('./cosineSampleHemisphere.glsl')
 #pragma glslify: random01 = require('./random01.glsl')
+#pragma glslify: vonMisesFisherSample = require('./vonMisesFisherSample.glsl')
+#pragma glslify: vonMisesFisherPdf = require('./vonMisesFisherPdf.glsl')
+#pragma glslify: ggxSampleVisible = require('./ggxSampleVisible.glsl')
+#pragma glslify: ggxReflection = require('./ggxReflection.glsl')
 #pragma glslify: fresnelSchlick = require('../trace/fresnelSchlick.glsl')
 
 #ifndef PATH_MAX_BOUNCES
@@ -43,6 +52,36 @@ source: Kajiya, "The Rendering Equation", SIGGRAPH 1986; Pharr, Jakob and Humphr
 #ifndef PATH_IOR
 #define PATH_IOR 1.5
 #endif
+#ifndef PATH_ROUGH
+#define PATH_ROUGH 0
+#endif
+#ifndef PATH_REGULARISE
+#define PATH_REGULARISE 0.0
+#endif
+#ifndef PATH_REGULARISE_HOLD
+#define PATH_REGULARISE_HOLD 64.0
+#endif
+
+#define PATH_INV_PI 0.318309886184
+#define PATH_LAMBERT 0
+#define PATH_MIRROR_LOBE 1
+#define PATH_GLASS_LOBE 2
+#define PATH_METAL 3
+
+// A scattering vertex's BSDF: Lambert, a regularised mirror or glass (von Mises-Fisher lobes around the
+// delta directions) or GGX metal. n faces the side the ray came from; wo points back along it.
+struct PathLobe {
+  float unread; // glslify renames a struct's first field as if it were a global, so no one reads this one
+  int lobeKind;
+  vec3 normal;
+  vec3 toward;
+  vec3 tint;
+  float ggxAlpha; // GGX
+  float sharpness; // von Mises-Fisher sharpness
+  float fresnel; // glass: Fresnel's share of the reflected lobe
+  vec3 mirrored;
+  vec3 bent;
+};
 
 // The power heuristic's weight of a sample from pdf a against the other technique's pdf b.
 float pathPowerWeight(float a, float b) {
@@ -56,22 +95,117 @@ vec3 pathClamp(vec3 c, int bounce) {
   return luminance > float(PATH_CLAMP) ? c * (float(PATH_CLAMP) / luminance) : c;
 }
 
-vec3 pathTrace(vec3 ro, vec3 rd, inout uint rng, vec4 first);
-
-// Every number from rng (the first diffuse hit's too).
-vec3 pathTrace(vec3 ro, vec3 rd, inout uint rng) {
-  return pathTrace(ro, rd, rng, vec4(-1.0));
+// Glass's reflectance (Schlick, 1 under total internal reflection) and its refracted direction.
+float pathGlassFresnel(vec3 rd, vec3 nf, bool front, out vec3 refracted) {
+  float eta = front ? 1.0 / float(PATH_IOR) : float(PATH_IOR);
+  refracted = refract(rd, nf, eta);
+  float f0 = (float(PATH_IOR) - 1.0) / (float(PATH_IOR) + 1.0);
+  float cosOutside = front ? -dot(rd, nf) : -dot(refracted, nf);
+  return dot(refracted, refracted) == 0.0 ? 1.0 : fresnelSchlick(cosOutside, f0 * f0);
 }
 
-// first.xy and first.zw: the first diffuse hit's light and BSDF samples (first.x < 0: from rng).
+// The regularisation's spread for the sample of this index: held for the preview's first samples, then Hachisuka
+// and Jensen's progressive photon mapping radius schedule with alpha = 2/3 (r^2 shrinks as n^(-1/3)), so the bias
+// vanishes while the variance grows slowly.
+float pathRegularisation(float sampleIndex) {
+  return float(PATH_REGULARISE) * pow(1.0 + sampleIndex / float(PATH_REGULARISE_HOLD), -1.0 / 6.0);
+}
+
+PathLobe pathLobeAt(int kind, vec3 rd, vec3 nf, bool front, vec3 albedo, float roughness, float spread) {
+  PathLobe lobe;
+  lobe.lobeKind = kind == 1 ? PATH_MIRROR_LOBE : kind == 2 ? PATH_GLASS_LOBE : kind == 3 ? PATH_METAL : PATH_LAMBERT;
+  lobe.normal = nf;
+  lobe.toward = -rd;
+  lobe.tint = albedo;
+  lobe.ggxAlpha = clamp(max(roughness * roughness, spread), 1e-4, 1.0); // a near-mirror metal is regularised too
+  lobe.sharpness = 1.0 / max(spread * spread, 1e-6);
+  lobe.mirrored = reflect(rd, nf);
+  lobe.fresnel = kind == 2 ? pathGlassFresnel(rd, nf, front, lobe.bent) : 1.0;
+  return lobe;
+}
+
+// The lobe's BSDF times |cos| toward wi (rgb) and the pdf of sampling wi (a).
+vec4 pathLobeEval(PathLobe lobe, vec3 wi) {
+  float c = dot(lobe.normal, wi);
+  if (lobe.lobeKind == PATH_METAL) return ggxReflection(lobe.normal, lobe.toward, wi, lobe.tint, lobe.ggxAlpha);
+  if (lobe.lobeKind == PATH_LAMBERT) return c > 0.0 ? vec4(lobe.tint * c, c) * PATH_INV_PI : vec4(0.0);
+  float pdf = 0.0;
+  if (c > 0.0) pdf = lobe.fresnel * vonMisesFisherPdf(lobe.mirrored, wi, lobe.sharpness);
+  else if (lobe.lobeKind == PATH_GLASS_LOBE && lobe.fresnel < 1.0)
+    pdf = (1.0 - lobe.fresnel) * vonMisesFisherPdf(lobe.bent, wi, lobe.sharpness);
+  return vec4(lobe.tint * pdf, pdf);
+}
+
+// A direction from the lobe: wi, and the weight (BSDF |cos| / pdf) in rgb and the pdf in a; a 0 weight ends the path.
+vec4 pathLobeSample(PathLobe lobe, vec2 u, inout uint rng, out vec3 wi) {
+  if (lobe.lobeKind == PATH_LAMBERT) {
+    wi = cosineSampleHemisphere(lobe.normal, u);
+    return vec4(lobe.tint, max(dot(lobe.normal, wi), 0.0) * PATH_INV_PI);
+  }
+  if (lobe.lobeKind == PATH_METAL) {
+    wi = reflect(-lobe.toward, ggxSampleVisible(lobe.normal, lobe.toward, lobe.ggxAlpha, u));
+  } else {
+    bool reflects = lobe.lobeKind == PATH_MIRROR_LOBE || random01(rng) < lobe.fresnel;
+    wi = vonMisesFisherSample(reflects ? lobe.mirrored : lobe.bent, lobe.sharpness, u);
+    // A direction on the other lobe's side is absorbed (the lobes do not overlap): the eval agrees.
+    if ((dot(lobe.normal, wi) > 0.0) != reflects) return vec4(0.0);
+  }
+  vec4 f = pathLobeEval(lobe, wi);
+  return f.a > 0.0 ? vec4(f.rgb / f.a, f.a) : vec4(0.0);
+}
+
+// Next-event estimation at a scattering vertex: the light sampled from u, weighed against the lobe's own samples.
+vec3 pathDirectLight(PathLobe lobe, vec3 p, float offset, vec2 u, out int lightId) {
+  vec3 wi;
+  float dist;
+  vec3 li = sampleLight(p, u, wi, dist, lightId);
+  if (dot(li, li) == 0.0) return vec3(0.0);
+  vec4 f = pathLobeEval(lobe, wi);
+  if (dot(f.rgb, f.rgb) == 0.0) return vec3(0.0);
+  vec3 sn;
+  int sid;
+  float ts = intersect(p + lobe.normal * (dot(wi, lobe.normal) > 0.0 ? offset : -offset), wi, sn, sid);
+  // Unblocked when nothing lies nearer than the light (the light itself is hit at ~dist).
+  if (ts >= 0.0 && ts <= dist * (1.0 - 1e-3)) return vec3(0.0);
+  float weight = 1.0;
+#if PATH_MIS
+  // A delta light (pdf < 0) cannot be found by the BSDF: its samples keep weight 1.
+  float pdfLight = lightPdf(p, wi, dist, lightId);
+  if (pdfLight > 0.0) weight = pathPowerWeight(pdfLight, f.a);
+#endif
+  return f.rgb * li * weight;
+}
+
+void pathMaterial(int id, vec3 p, out vec3 albedo, out vec3 emission, out int kind, out float roughness) {
+#if PATH_ROUGH
+  material(id, p, albedo, emission, kind, roughness);
+#else
+  material(id, p, albedo, emission, kind);
+  roughness = 0.5;
+#endif
+}
+
+vec3 pathTrace(vec3 ro, vec3 rd, inout uint rng, vec4 first, float sampleIndex);
+
+// Every number from rng (the first scattering hit's too).
+vec3 pathTrace(vec3 ro, vec3 rd, inout uint rng) {
+  return pathTrace(ro, rd, rng, vec4(-1.0), 0.0);
+}
+
 vec3 pathTrace(vec3 ro, vec3 rd, inout uint rng, vec4 first) {
-  bool given = first.x >= 0.0; // the first diffuse hit's numbers are given (until it is passed)
+  return pathTrace(ro, rd, rng, first, 0.0);
+}
+
+vec3 pathTrace(vec3 ro, vec3 rd, inout uint rng, vec4 first, float sampleIndex) {
+  bool given = first.x >= 0.0; // the first scattering hit's numbers are given (until it is passed)
+  float spread = pathRegularisation(sampleIndex);
   vec3 radiance = vec3(0.0);
   vec3 throughput = vec3(1.0);
-  bool countEmission = true; // the camera ray, and every ray after a mirror or glass bounce
-  int sampledLight = -1; // the light the last diffuse hit sampled directly
-  float bsdfPdf = 0.0; // the solid-angle pdf of the last diffuse bounce's direction (for MIS)
-  vec3 lastDiffuse = ro;
+  bool countEmission = true; // the camera ray, and every ray after a delta bounce
+  bool scattered = false; // a diffuse or rough bounce is behind: later delta bounces are regularised
+  int sampledLight = -1; // the light the last scattering vertex sampled directly
+  float bsdfPdf = 0.0; // the solid-angle pdf of the last scattering vertex's direction (for MIS)
+  vec3 lastVertex = ro;
   for (int bounce = 0; bounce <= PATH_MAX_BOUNCES; bounce++) {
     vec3 n;
     int id;
@@ -84,79 +218,57 @@ vec3 pathTrace(vec3 ro, vec3 rd, inout uint rng, vec4 first) {
     vec3 albedo;
     vec3 emission;
     int kind;
-    material(id, p, albedo, emission, kind);
+    float roughness;
+    pathMaterial(id, p, albedo, emission, kind, roughness);
     bool front = dot(rd, n) < 0.0;
     vec3 nf = front ? n : -n;
     if (front && (countEmission || id != sampledLight)) radiance += pathClamp(throughput * emission, bounce);
 #if PATH_NEE && PATH_MIS
     // The sampled light found again by the BSDF sample: counted, weighed against light sampling.
     else if (front && id == sampledLight && bsdfPdf > 0.0) {
-      float pdfLight = lightPdf(lastDiffuse, rd, t, id);
+      float pdfLight = lightPdf(lastVertex, rd, t, id);
       radiance += pathClamp(throughput * emission * pathPowerWeight(bsdfPdf, max(pdfLight, 0.0)), bounce);
     }
 #endif
     if (bounce == PATH_MAX_BOUNCES) break;
     float offset = 1e-4 * (1.0 + length(p));
+    // Glass is regularised where the ray leaves it: the vertex whose light sample can reach the light (entering,
+    // the ball itself blocks it), so the caustic's focus is blurred once, not twice.
+    bool regularised = scattered && spread > 0.0 && (kind == 1 || !front);
+    bool delta = (kind == 1 || kind == 2) && !regularised;
 
-    if (kind == 0) {
-#if PATH_NEE
-      vec3 wi;
-      float dist;
-      int lightId;
-      vec2 uLight = first.xy;
-      if (!given) uLight = vec2(random01(rng), random01(rng));
-      vec3 li = sampleLight(p, uLight, wi, dist, lightId);
-      sampledLight = lightId;
-      float cosSurface = dot(nf, wi);
-      if (cosSurface > 0.0 && dot(li, li) > 0.0) {
-        vec3 sn;
-        int sid;
-        float ts = intersect(p + nf * offset, wi, sn, sid);
-        // Unblocked when nothing lies nearer than the light (the light itself is hit at ~dist).
-        float weight = 1.0;
-#if PATH_MIS
-        // A delta light (pdf < 0) cannot be found by the BSDF: its samples keep weight 1.
-        float pdfLight = lightPdf(p, wi, dist, lightId);
-        if (pdfLight > 0.0) weight = pathPowerWeight(pdfLight, cosSurface / 3.14159265359);
-#endif
-        if (ts < 0.0 || ts > dist * (1.0 - 1e-3))
-          radiance += pathClamp(throughput * albedo * (cosSurface / 3.14159265359) * li * weight, bounce);
-      }
-      countEmission = false;
-#else
-      countEmission = true;
-#endif
-      vec2 uBsdf = first.zw;
-      if (!given) uBsdf = vec2(random01(rng), random01(rng));
-      given = false;
-      rd = cosineSampleHemisphere(nf, uBsdf);
-      ro = p + nf * offset;
-      throughput *= albedo; // (albedo / pi) * cos / (cos / pi)
-      bsdfPdf = max(dot(nf, rd), 0.0) / 3.14159265359;
-      lastDiffuse = p;
-    } else if (kind == 1) {
+    if (delta && kind == 1) {
       rd = reflect(rd, nf);
       ro = p + nf * offset;
-      throughput *= albedo;
-      countEmission = true;
-      bsdfPdf = 0.0;
+    } else if (delta) {
+      vec3 refracted;
+      float reflectance = pathGlassFresnel(rd, nf, front, refracted);
+      bool reflects = random01(rng) < reflectance;
+      rd = reflects ? reflect(rd, nf) : refracted;
+      ro = p + (reflects ? nf : -nf) * offset;
     } else {
-      float eta = front ? 1.0 / float(PATH_IOR) : float(PATH_IOR);
-      vec3 refracted = refract(rd, nf, eta);
-      float f0 = (float(PATH_IOR) - 1.0) / (float(PATH_IOR) + 1.0);
-      float cosOutside = front ? -dot(rd, nf) : -dot(refracted, nf);
-      float reflectance = dot(refracted, refracted) == 0.0 ? 1.0 : fresnelSchlick(cosOutside, f0 * f0);
-      if (random01(rng) < reflectance) {
-        rd = reflect(rd, nf);
-        ro = p + nf * offset;
-      } else {
-        rd = refracted;
-        ro = p - nf * offset;
-      }
+      PathLobe lobe = pathLobeAt(kind, rd, nf, front, albedo, roughness, scattered ? spread : 0.0);
+      vec2 uLight = given ? first.xy : vec2(random01(rng), random01(rng));
+      vec2 uBsdf = given ? first.zw : vec2(random01(rng), random01(rng));
+      given = false;
+#if PATH_NEE
+      int lightId;
+      radiance += pathClamp(throughput * pathDirectLight(lobe, p, offset, uLight, lightId), bounce);
+      sampledLight = lightId;
+#endif
+      vec4 sampled = pathLobeSample(lobe, uBsdf, rng, rd);
+      if (sampled.a <= 0.0) break;
+      ro = p + nf * (dot(rd, nf) > 0.0 ? offset : -offset);
+      throughput *= sampled.rgb;
+      bsdfPdf = sampled.a;
+      lastVertex = p;
+      scattered = true;
+    }
+    if (delta) {
       throughput *= albedo;
-      countEmission = true;
       bsdfPdf = 0.0;
     }
+    countEmission = delta || PATH_NEE == 0;
 
     if (bounce >= PATH_RR_START) {
       float survive = clamp(max(throughput.x, max(throughput.y, throughput.z)), 0.05, 1.0);
@@ -166,6 +278,5 @@ vec3 pathTrace(vec3 ro, vec3 rd, inout uint rng, vec4 first) {
   }
   return radiance;
 }
-
 
 #pragma glslify: export(pathTrace)

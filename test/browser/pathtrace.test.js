@@ -21,7 +21,9 @@ vec4 kernel(vec4 a, vec4 b, int index) {
     vec3 ro;
     vec3 rd;
     camera(uv, ro, rd);
-#ifdef LDS
+#if defined(INDEXED)
+    sum += pathTrace(ro, rd, rng, vec4(-1.0), float(OFFSET + s));
+#elif defined(LDS)
     vec2 unused, uLight, uBsdf;
     kroneckerSample(uint(OFFSET + s), uint(index) * 2654435761u, unused, uLight, uBsdf);
     sum += pathTrace(ro, rd, rng, vec4(uLight, uBsdf));
@@ -122,6 +124,71 @@ void camera(vec2 uv, out vec3 ro, out vec3 rd) {
   ro = vec3(0.0, 1.5, 5.0);
   rd = normalize(vec3(uv * 0.5, -1.0) + vec3(0.0, -0.1, 0.0));
 }`);
+
+// A caustic and nothing else: a diffuse floor (y = 0, albedo 0.8) under a mirror (y = 2) and a
+// light quad at y = 1 that shines up only, so the floor is lit by the light's mirror image alone.
+// Next-event estimation at the floor cannot find it; the path floor -> mirror -> light can be
+// found only by the floor's BSDF sample, unless the mirror is regularised. Bounces are cut at 2.
+const CAUSTIC_LIGHT = { x: 1.0, z: 0.0, half: 0.1, radiance: 40.0, albedo: 0.8 };
+const CAUSTIC = integrator(`
+const vec3 LIGHT_CENTRE = vec3(${CAUSTIC_LIGHT.x.toFixed(3)}, 1.0, ${CAUSTIC_LIGHT.z.toFixed(3)});
+const float LIGHT_HALF = ${CAUSTIC_LIGHT.half.toFixed(3)};
+const float LIGHT_LE = ${CAUSTIC_LIGHT.radiance.toFixed(3)};
+float sceneIntersect(vec3 ro, vec3 rd, out vec3 n, out int id) {
+  float best = 1e30;
+  id = -1;
+  if (rd.y != 0.0) {
+    float tf = -ro.y / rd.y;
+    if (tf > 0.0) { best = tf; n = vec3(0.0, 1.0, 0.0); id = 0; }
+    float tm = (2.0 - ro.y) / rd.y;
+    if (tm > 0.0 && tm < best) { best = tm; n = vec3(0.0, -1.0, 0.0); id = 1; }
+    float tl = (1.0 - ro.y) / rd.y;
+    vec3 q = ro + rd * tl - LIGHT_CENTRE;
+    if (tl > 0.0 && tl < best && abs(q.x) < LIGHT_HALF && abs(q.z) < LIGHT_HALF) { best = tl; n = vec3(0.0, 1.0, 0.0); id = 2; }
+  }
+  return id < 0 ? -1.0 : best;
+}
+void sceneMaterial(int id, vec3 p, out vec3 albedo, out vec3 emission, out int kind) {
+  kind = id == 1 ? 1 : 0;
+  albedo = id == 0 ? vec3(${CAUSTIC_LIGHT.albedo.toFixed(3)}) : id == 1 ? vec3(1.0) : vec3(0.0);
+  emission = id == 2 ? vec3(LIGHT_LE) : vec3(0.0);
+}
+vec3 sceneEnvironment(vec3 rd) { return vec3(0.0); }
+vec3 sceneSampleLight(vec3 p, vec2 u, out vec3 wi, out float dist, out int lightId) {
+  lightId = 2;
+  vec3 q = LIGHT_CENTRE + vec3(u.x - 0.5, 0.0, u.y - 0.5) * 2.0 * LIGHT_HALF;
+  vec3 d = q - p;
+  dist = length(d);
+  wi = d / dist;
+  float area = 4.0 * LIGHT_HALF * LIGHT_HALF;
+  return -wi.y > 0.0 ? vec3(LIGHT_LE) * -wi.y * area / (dist * dist) : vec3(0.0);
+}
+float sceneLightPdf(vec3 p, vec3 wi, float t, int lightId) {
+  return -wi.y > 0.0 ? t * t / (-wi.y * 4.0 * LIGHT_HALF * LIGHT_HALF) : 0.0;
+}
+void camera(vec2 uv, out vec3 ro, out vec3 rd) {
+  ro = vec3(0.0, 1.5, 0.0);
+  rd = normalize(vec3(uv.x * 0.5, -1.0, uv.y * 0.5));
+}`);
+
+// float64: the floor's radiance at (x, 0, z) is albedo / pi times the irradiance from the light's
+// mirror image (the quad at y = 3, facing down): Le * 9 / r^4 over its area (both cosines are 3 / r),
+// by the midpoint rule, less the rays that the real quad's back blocks where they cross y = 1.
+function causticRadiance(x, z, cells = 120) {
+  const { half, radiance, albedo } = CAUSTIC_LIGHT;
+  const step = (2 * half) / cells;
+  let irradiance = 0;
+  for (let i = 0; i < cells; i++)
+    for (let j = 0; j < cells; j++) {
+      const qx = CAUSTIC_LIGHT.x - half + (i + 0.5) * step;
+      const qz = CAUSTIC_LIGHT.z - half + (j + 0.5) * step;
+      const [cx, cz] = [x + (qx - x) / 3, z + (qz - z) / 3];
+      if (Math.abs(cx - CAUSTIC_LIGHT.x) < half && Math.abs(cz - CAUSTIC_LIGHT.z) < half) continue;
+      const r2 = (qx - x) ** 2 + 9 + (qz - z) ** 2;
+      irradiance += (radiance * 9) / (r2 * r2);
+    }
+  return (albedo / Math.PI) * irradiance * step * step;
+}
 
 const browser = useBrowser();
 let page;
@@ -276,6 +343,85 @@ describe('path tracing: multiple importance sampling', () => {
     );
     expect(Math.abs(bias)).toBeLessThan(0.005);
     expect(rmse(lds64, reference)).toBeLessThan(rmse(random64, reference) * 0.8);
+  });
+});
+
+describe('path tracing: regularisation of delta bounces after a diffuse one', () => {
+  const size = 16;
+  // The float64 radiance at each pixel's floor point (the camera looks straight down from y = 1.5).
+  const truth = () => {
+    const out = new Float64Array(size * size * 3);
+    for (let py = 0; py < size; py++)
+      for (let px = 0; px < size; px++) {
+        const [u, v] = [((px + 0.5) / size) * 2 - 1, ((py + 0.5) / size) * 2 - 1];
+        const value = causticRadiance(u * 0.5 * 1.5, v * 0.5 * 1.5);
+        out.fill(value, (py * size + px) * 3, (py * size + px) * 3 + 3);
+      }
+    return out;
+  };
+  const rmse = (a, b) => Math.sqrt(a.reduce((sum, v, i) => sum + (v - b[i]) ** 2, 0) / a.length);
+  // The mean of `samples` samples from sample index `offset` on, in draws of at most 512.
+  const caustic = async (spread, samples, extra = {}) => {
+    const out = new Float64Array(size * size * 3);
+    const chunk = Math.min(samples, 512);
+    for (let done = 0; done < samples; done += chunk) {
+      const part = await render(CAUSTIC, {
+        size,
+        samples: chunk,
+        offset: (extra.offset ?? 0) + done,
+        defines: {
+          PATH_MAX_BOUNCES: 2,
+          PATH_MIS: 1,
+          PATH_REGULARISE: spread.toFixed(4),
+          PATH_REGULARISE_HOLD: '1e30',
+          ...extra.defines,
+        },
+      });
+      for (let i = 0; i < out.length; i++) out[i] += (part[i] * chunk) / samples;
+    }
+    return out;
+  };
+
+  it('unregularised, the caustic converges to the float64 image; regularised, it is far less noisy', async () => {
+    const reference = truth();
+    const plain = await caustic(0, 4096);
+    const relative = (image) => (mean(image) - mean(reference)) / mean(reference);
+    const [plain64, smooth64] = [
+      await caustic(0, 64, { offset: 9_000_000 }),
+      await caustic(0.2, 64, { offset: 9_000_000 }),
+    ];
+    const smoothLong = await caustic(0.2, 4096, { offset: 5_000_000 });
+    // The noise alone: each image against its own long run.
+    const noise = [rmse(plain64, plain), rmse(smooth64, smoothLong)];
+    console.log(
+      `caustic: float64 mean ${mean(reference).toExponential(4)}; plain 4096 spp ${(relative(plain) * 100).toFixed(2)}% off, RMSE ${rmse(plain, reference).toExponential(2)}; noise at 64 spp: plain ${noise[0].toExponential(2)}, spread 0.2 ${noise[1].toExponential(2)}`,
+    );
+    expect(Math.abs(relative(plain))).toBeLessThan(0.02);
+    expect(noise[1]).toBeLessThan(noise[0] / 2);
+  });
+
+  it('is consistent: its bias shrinks with the spread, and the schedule takes the spread to 0 as samples grow', async () => {
+    const reference = truth();
+    const spreads = [0.4, 0.2, 0.1, 0.05];
+    // The mean's relative error: the bias (the lobe's energy lost past the mirror, the blur), where
+    // the RMSE would be the noise's.
+    const off = (image) => Math.abs(mean(image) - mean(reference)) / mean(reference);
+    const errors = [];
+    for (const spread of spreads) errors.push(off(await caustic(spread, 4096, { offset: 11_000_000 })));
+    // The schedule, (1 + n / hold)^(-1/6) at hold 1: samples 10^9 on have a spread of 0.4 / 31.6.
+    // Its spread is about the plain mirror's, and so is its noise (2-3% at 8192 samples here).
+    const late = off(
+      await caustic(0.4, 8192, { offset: 1_000_000_000, defines: { PATH_REGULARISE_HOLD: '1.0', INDEXED: 1 } }),
+    );
+    const plainLate = off(await caustic(0, 8192, { offset: 1_000_000_000, defines: { INDEXED: 1 } }));
+    console.log(
+      `regularisation: the mean off float64 at spreads ${spreads.join(', ')}: ${errors.map((e) => `${(e * 100).toFixed(2)}%`).join(', ')}; the 0.4 schedule after 10^9 samples: ${(late * 100).toFixed(2)}%, the plain mirror there ${(plainLate * 100).toFixed(2)}%`,
+    );
+    expect(errors[0]).toBeGreaterThan(0.05); // a real bias, so that its shrinking means something
+    for (let i = 1; i < 3; i++) expect(errors[i]).toBeLessThan(errors[i - 1]);
+    expect(errors[3]).toBeLessThan(0.015);
+    // As far off as the plain mirror with the same samples (its noise), give or take 1%.
+    expect(late).toBeLessThan(plainLate + 0.01);
   });
 });
 
