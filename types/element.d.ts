@@ -242,6 +242,13 @@ export declare class RaylabScene extends HTMLElement {
   get spp(): number | null;
   set spp(value: number | null | undefined);
 
+  /**
+   * The `denoise` attribute, for a scene with a denoiser: true ('on': denoised under `spp` too),
+   * false ('off'), null (absent: denoised while live, not under `spp`).
+   */
+  get denoise(): boolean | null;
+  set denoise(value: boolean | 'on' | 'off' | null | undefined);
+
   /** The device-pixel-ratio cap in use (0.25..4, default 2); set it to write the `dpr` attribute. */
   get dpr(): number;
   set dpr(value: number | null | undefined);

@@ -3,7 +3,7 @@ import fragmentShader from './scene.glsl';
 // Samples per frame, bounce depth, Russian roulette, MIS, low-discrepancy first samples and the
 // firefly clamp, compile-time. `accumulator` tells the page
 // to give the runtime the same samples per frame, so that its sample count stays right.
-const pathQuality = {
+export const pathQuality = {
   knobs: [
     {
       name: 'spf',
@@ -20,6 +20,15 @@ const pathQuality = {
     { name: 'mis', label: 'MIS of light and BSDF samples', define: 'PATH_MIS', type: 'bool' },
     { name: 'lds', label: 'low-discrepancy first samples', define: 'PATH_LDS', type: 'bool' },
     {
+      name: 'reg',
+      label: 'path regularisation: delta lobes roughened after a diffuse bounce (0 off)',
+      define: 'PATH_REGULARISE',
+      type: 'float',
+      min: 0,
+      max: 1,
+    },
+    { name: 'denoise', label: 'denoised preview (fades out as samples grow)', type: 'bool', accumulator: 'denoise' },
+    {
       name: 'clamp',
       label: 'firefly clamp (luminance; 0 off, biased)',
       define: 'PATH_CLAMP',
@@ -29,12 +38,12 @@ const pathQuality = {
     },
   ],
   presets: {
-    draft: { spf: 1, bounces: 3, rr: 3, nee: 1, mis: 1, lds: 1, clamp: 0 },
-    balanced: { spf: 1, bounces: 8, rr: 3, nee: 1, mis: 1, lds: 1, clamp: 0 },
+    draft: { spf: 1, bounces: 3, rr: 3, nee: 1, mis: 1, lds: 1, reg: 0.5, clamp: 0, denoise: 1 },
+    balanced: { spf: 1, bounces: 8, rr: 3, nee: 1, mis: 1, lds: 1, reg: 0.3, clamp: 0, denoise: 1 },
     // More samples a frame converge faster for the same wall time (bench/REPORT.md): the
     // frame's fixed cost is paid once for all of them. Balanced keeps one, for a light frame.
-    high: { spf: 8, bounces: 12, rr: 3, nee: 1, mis: 1, lds: 1, clamp: 0 },
-    reference: { spf: 16, bounces: 32, rr: 3, nee: 1, mis: 1, lds: 1, clamp: 0 },
+    high: { spf: 8, bounces: 12, rr: 3, nee: 1, mis: 1, lds: 1, reg: 0.15, clamp: 0, denoise: 1 },
+    reference: { spf: 16, bounces: 32, rr: 3, nee: 1, mis: 1, lds: 1, reg: 0, clamp: 0, denoise: 0 },
   },
   default: 'balanced',
 };
@@ -44,4 +53,5 @@ export default {
   fragmentShader,
   quality: pathQuality,
   accumulate: { samplesPerFrame: 1, exposure: 1.0 },
+  denoise: true, // scene.glsl writes the denoiser's guide under RAYLAB_GUIDE
 };

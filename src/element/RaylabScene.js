@@ -8,7 +8,7 @@ import { attachParts, showStatus } from './parts.js';
 import { CustomUniforms } from './customUniforms.js';
 import { attachSound } from './shadertoySound.js';
 import { SoundPlayer } from './SoundPlayer.js';
-import { adoptEarlyProperties, mirrorAttributes, parseCapture, parseDpr } from './attributes.js';
+import { adoptEarlyProperties, mirrorAttributes, parseCapture, parseDenoise, parseDpr } from './attributes.js';
 
 const reducedMotion = () => globalThis.matchMedia?.('(prefers-reduced-motion: reduce)').matches ?? false;
 
@@ -38,6 +38,7 @@ export class RaylabScene extends Base {
     'spp',
     'dpr',
     'refine',
+    'denoise',
   ];
 
   constructor() {
@@ -109,6 +110,15 @@ export class RaylabScene extends Base {
 
   get dpr() {
     return this.stage?.maxPixelRatio ?? parseDpr(this.getAttribute('dpr'));
+  }
+
+  /** The `denoise` attribute: true (on, under `spp` too), false (off), null (absent, or unreadable: on while live, off under `spp`). */
+  get denoise() {
+    return parseDenoise(this.getAttribute('denoise'));
+  }
+  set denoise(value) {
+    if (value === null || value === undefined) this.removeAttribute('denoise');
+    else this.setAttribute('denoise', value === true ? 'on' : value === false ? 'off' : String(value));
   }
 
   /** True while the scene holds still: the `paused` attribute, or reduced motion not yet overridden. */
@@ -203,7 +213,8 @@ export class RaylabScene extends Base {
       this.renewReady();
       this.applyCapture();
       this.stage.invalidate(); // the new `ready` is for a frame drawn with the new setting
-    } else if (name === 'dpr') {
+    } else if (name === 'denoise') this.applyDenoise();
+    else if (name === 'dpr') {
       this.stage.maxPixelRatio = parseDpr(value);
       this.stage.invalidate();
     }
@@ -298,7 +309,13 @@ export class RaylabScene extends Base {
     const spp = parseCapture('spp', this.getAttribute('spp'));
     this.stage.setTargetSamples(spp);
     this.awaitSamples = spp;
+    this.applyDenoise();
     this.updatePlaying();
+  }
+
+  /** The `denoise` attribute, for a scene with a denoiser: on or off whatever `spp` says, or (absent) the rule. */
+  applyDenoise() {
+    this.stage.setSampling({ denoiseOverride: parseCapture('denoise', this.getAttribute('denoise')) });
   }
 
   updatePlaying() {

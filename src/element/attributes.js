@@ -17,7 +17,7 @@ export function parseDpr(raw) {
 
 /**
  * The capture contract as attributes: `time` (?t), `frame`, `mouse` ("X,Y", 0..1 from the
- * bottom-left), `spp`, read by the same parsers as a demo page's query (src/scene/captureParams.js).
+ * bottom-left), `spp`, `denoise`, read by the same parsers as a demo page's query (src/scene/captureParams.js).
  * @returns the value, or null (absent, or malformed: warned)
  */
 export function parseCapture(name, raw) {
@@ -28,6 +28,11 @@ export function parseCapture(name, raw) {
     (why) => warn(`ignoring ${name}="${raw}" (${why})`),
     (text) => warn(`${name}="${raw}" ${text}`),
   );
+}
+
+/** `denoise` as its property reads it, without a warning: true, false or null (see CAPTURE_PARSERS.denoise). */
+export function parseDenoise(raw) {
+  return raw === null ? null : CAPTURE_PARSERS.denoise(raw, () => {});
 }
 
 /** `quality`: a preset name of the scene's knob table; else its default. */

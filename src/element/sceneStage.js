@@ -31,6 +31,7 @@ export function createStage(element, scene, renderer) {
     accumulate: scene.accumulate ?? null,
     prepasses: scene.prepasses ?? [],
     draftFirst: Boolean(scene.draftFirst),
+    denoise: Boolean(scene.denoise),
     builtins: toy?.builtins ?? {},
     maxPixelRatio: parseDpr(element.getAttribute('dpr')),
     refine: element.getAttribute('refine') !== 'off', // a still scene gathers jittered samples when idle

@@ -40,11 +40,16 @@ export class Accumulation extends StagePart {
     if (samplesPerFrame !== undefined) this.accumulator.samplesPerFrame = Math.max(1, Math.round(samplesPerFrame));
   }
 
-  draw({ renderer, width, height, frozen, changed }) {
+  /** Adds a frame's samples and shows the mean (through the stage's filters); at the goal, shows it again. */
+  draw({ renderer, width, height, frozen, changed, filter }) {
     const { stage, accumulator } = this;
     if (changed || (stage.animated && !frozen)) accumulator.reset();
+    else if (accumulator.samples >= this.goal(frozen) && accumulator.fits(width, height)) {
+      accumulator.show(null, filter);
+      return true;
+    }
     stage.uniforms.samples.value = accumulator.samples;
-    accumulator.frame(width, height, (target) => stage.pass.draw(renderer, target));
+    accumulator.frame(width, height, (target) => stage.pass.draw(renderer, target), null, filter);
     return true;
   }
 

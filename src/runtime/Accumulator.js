@@ -83,6 +83,11 @@ export class Accumulator {
     });
   }
 
+  /** Whether its sums are of a frame of width × height. */
+  fits(width, height) {
+    return this.sums.width === width && this.sums.height === height;
+  }
+
   /** Bytes each pixel costs across the three targets. */
   get bytesPerPixel() {
     return this.targets.length * { float32: 16, float16: 8, uint8: 4 }[this.precision];
@@ -96,9 +101,10 @@ export class Accumulator {
 
   /**
    * One frame: `renderSamples(target)` draws this frame's samples into `target`; they are
-   * added to the sum, which is then shown on the canvas (or drawn into `output`).
+   * added to the sum, which is then shown on the canvas (or drawn into `output`), through
+   * `filter(texture, samples)` when given (a texture of sums in its place, or null: as it is).
    */
-  frame(width, height, renderSamples, output = null) {
+  frame(width, height, renderSamples, output = null, filter = null) {
     const [current, previous, next] = this.targets;
     for (const target of this.targets) {
       if (target.width !== width || target.height !== height) {
@@ -120,19 +126,18 @@ export class Accumulator {
     this.accumulateMaterial.uniforms.current.value = current.texture;
     renderer.setRenderTarget(next);
     renderer.render(this.scene, CAMERA);
-    this.mesh.material = this.displayMaterial;
-    this.displayMaterial.uniforms.accumulation.value = next.texture;
-    renderer.setRenderTarget(output);
-    renderer.render(this.scene, CAMERA);
     // The new sum becomes the previous one.
     this.targets = [current, next, previous];
     this.samples += this.samplesPerFrame;
+    this.show(output, filter);
   }
 
-  /** Shows the sum again (a frame asked for with nothing new to add). */
-  show(output = null) {
+  /** Shows the sum (again, for a frame asked for with nothing new to add), through `filter` as `frame` does. */
+  show(output = null, filter = null) {
+    const sums = this.sums.texture;
+    const shown = filter?.(sums, this.samples) ?? sums;
     this.mesh.material = this.displayMaterial;
-    this.displayMaterial.uniforms.accumulation.value = this.sums.texture;
+    this.displayMaterial.uniforms.accumulation.value = shown;
     this.renderer.setRenderTarget(output);
     this.renderer.render(this.scene, CAMERA);
   }

@@ -9,6 +9,7 @@ import {
   WebGLRenderTarget,
 } from 'three';
 import { Pass } from './Pass.js';
+import { SceneFollower } from './SceneFollower.js';
 import { StagePart } from './StagePart.js';
 
 /** Target formats a prepass may draw: a float's four channels, or four 32-bit integers (bit masks). */
@@ -47,7 +48,7 @@ export class Prepass extends StagePart {
     this.spec = spec;
     this.target = null;
     this.drawn = false;
-    this.followed = null; // the scene's source and defines (its objects) the last fromScene compile was of
+    this.follower = spec.fromScene ? new SceneFollower(stage, spec.fromScene.defines) : null;
     const glslVersion = spec.fromScene ? stage.pass.glslVersion : GLSL3;
     this.pass = new Pass({ quad: stage.quad, uniforms: stage.uniforms, defines: spec.defines, glslVersion });
     stage.uniforms[spec.uniform] ??= { value: null };
@@ -60,16 +61,10 @@ export class Prepass extends StagePart {
     return errors ?? [];
   }
 
-  /**
-   * A prepass of the scene's own shader follows the scene: compiled again when it is (the
-   * scene's pass takes a new defines object on each compile, so a reference check suffices).
-   */
+  /** A prepass of the scene's own shader follows the scene: compiled again when it is. */
   follow() {
-    const { source, defines } = this.stage.pass;
-    if (!this.spec.fromScene || source === null) return;
-    if (this.followed?.source === source && this.followed.defines === defines) return;
-    this.followed = { source, defines };
-    this.errors = this.compile(source, { ...defines, ...this.spec.fromScene.defines });
+    const next = this.follower?.next();
+    if (next) this.errors = this.compile(next.source, next.defines);
   }
 
   get prepass() {

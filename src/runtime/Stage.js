@@ -2,6 +2,7 @@ import { Mouse } from './Mouse.js';
 import { Accumulation } from './Accumulation.js';
 import { AdaptiveResolution } from './AdaptiveResolution.js';
 import { Builtins } from './builtins.js';
+import { Denoiser } from './Denoiser.js';
 import { FirstDraft } from './FirstDraft.js';
 import { FrameTimer } from './FrameTimer.js';
 import { bufferSizeFor, pixelBudget } from './limits.js';
@@ -16,8 +17,8 @@ import { errorWithoutPlace } from './shaderErrors.js';
 /**
  * The runtime: a Pass (the scene's fragment shader) drawn when its Scheduler says a frame is
  * due, onto an Output (the page's canvas, or a region of a shared context), with a list of
- * parts (StagePart: accumulation for a Monte Carlo scene, a still scene's refinement,
- * adaptive resolution, a program's buffers) that each take their share of the frame.
+ * parts (StagePart: accumulation for a Monte Carlo scene, its denoiser, a still scene's
+ * refinement, adaptive resolution, a program's buffers) that each take their share of the frame.
  * docs/runtime.md describes the options, the uniforms it sets and when it redraws;
  * docs/architecture.md the data flow and the part contract.
  */
@@ -25,7 +26,7 @@ export class Stage {
   /**
    * @param {HTMLCanvasElement} canvas its CSS size sets the frame's size
    * @param {object} options fragmentShader, uniforms, defines, glslVersion, output, accumulate,
-   *   builtins, maxPixelRatio, refine, refinedDefines, prepasses, draftFirst, onErrors: see docs/runtime.md
+   *   builtins, maxPixelRatio, refine, refinedDefines, prepasses, draftFirst, denoise, onErrors: see docs/runtime.md
    */
   constructor(canvas, options) {
     const { fragmentShader, uniforms, defines = {}, glslVersion = null, accumulate = null } = options;
@@ -47,7 +48,7 @@ export class Stage {
     this.timer = this.makeTimer();
     this.adaptive = new AdaptiveResolution(); // always there: setResolutionScale and setAdaptive speak to it
     this.refines = Boolean(options.refine); // a still scene gathers jittered samples when idle
-    this.parts = this.ownParts(accumulate);
+    this.parts = this.ownParts(accumulate, options.denoise);
     this.parts.unshift(...(options.prepasses ?? []).map((spec) => new Prepass(this, spec))); // before the pass that reads them
     if (options.draftFirst) this.parts.push(new FirstDraft(this));
     const onFrame = this.output.drawnByOwner ? null : () => this.needsFrame() && this.draw();
@@ -60,8 +61,9 @@ export class Stage {
   }
 
   /** The parts the options ask for, in drawing order: the first to draw the output ends the frame. */
-  ownParts(accumulate) {
+  ownParts(accumulate, denoise) {
     const parts = [];
+    if (denoise) parts.push(new Denoiser(this)); // draws nothing: it filters what the accumulation shows
     if (accumulate) parts.push(new Accumulation(this, accumulate));
     if (this.refines) parts.push(new Refiner(this));
     parts.push(this.adaptive);
@@ -190,15 +192,22 @@ export class Stage {
   }
 
   /**
-   * What the part that gathers samples per pixel (accumulation, refinement) has, or null.
-   * @returns {{ kind: 'accumulation'|'refinement', samples: number, goal: number, precision?: string, steppedUp?: boolean }|null}
+   * What the part that gathers samples per pixel (accumulation, refinement) has, with what the
+   * parts that gather none say of them (a denoiser's `denoise`: how much of the frame shown is
+   * denoised), or null.
+   * @returns {{ kind: 'accumulation'|'refinement', samples: number, goal: number, precision?: string,
+   *   steppedUp?: boolean, denoise?: number }|null}
    */
   sampling() {
+    let info = null;
+    const notes = {};
     for (const part of this.parts) {
-      const info = part.sampling(this.clock.frozen);
-      if (info) return info;
+      const found = part.sampling(this.clock.frozen);
+      if (!found) continue;
+      if (found.kind === undefined) Object.assign(notes, found);
+      else info ??= found;
     }
-    return null;
+    return info && { ...info, ...notes };
   }
 
   /** Samples per pixel gathered so far (0 when no part gathers them). */
@@ -220,7 +229,8 @@ export class Stage {
   /**
    * Sampling settings, each part taking those that concern it: `target` (samples to gather,
    * null: the default), `samplesPerFrame` (a Monte Carlo scene's samples a frame, as its shader
-   * draws them), `maxPerFrame` (a refining scene's most samples an idle frame).
+   * draws them), `maxPerFrame` (a refining scene's most samples an idle frame), `denoise` (the
+   * scene's knob: denoised while live), `denoiseOverride` (true, false: whatever else holds; null).
    */
   setSampling(options) {
     for (const part of this.parts) part.setSampling(options);
@@ -338,9 +348,20 @@ export class Stage {
     if (!this.pass.material) return;
     const { width, height } = this.canvas;
     const frame = { renderer: this.renderer, width, height, frozen: this.clock.frozen, changed };
+    frame.filter = (texture, samples) => this.filtered(frame, texture, samples);
     if (changed) for (const part of this.parts) part.reset();
     for (const part of this.parts) if (part.draw(frame)) return;
     this.pass.draw(this.renderer, null);
+  }
+
+  /**
+   * What the parts make of an accumulating part's sums before they are shown: each part's
+   * `filter` in turn, on what the one before made. @returns {THREE.Texture|null} null: none changed them
+   */
+  filtered(frame, texture, samples) {
+    let out = null;
+    for (const part of this.parts) out = part.filter(frame, out ?? texture, samples) ?? out;
+    return out;
   }
 
   /**

@@ -4,8 +4,10 @@
  * overrides the ones it needs. The Stage keeps its parts in a list, asks each one the same
  * questions and names none of them; docs/architecture.md has an example.
  *
- * A frame, as `draw(frame)` gets it: `{ renderer, width, height, frozen, changed }`, where
- * `changed` says the scene, a uniform, the size or input changed since the last frame.
+ * A frame, as `draw(frame)` gets it: `{ renderer, width, height, frozen, changed, filter }`,
+ * where `changed` says the scene, a uniform, the size or input changed since the last frame,
+ * and `filter(texture, samples)` is what the parts' `filter` hooks make of a part's sums
+ * before it shows them (null: show them as they are). An export's frames have no `filter`.
  */
 export class StagePart {
   /** Bytes of float render targets each pixel of the frame costs (counted against the float-target cap). */
@@ -42,16 +44,31 @@ export class StagePart {
   }
 
   /**
-   * What the part gathers, when it gathers samples per pixel; else null.
+   * What the part gathers, when it gathers samples per pixel; else null. A part that gathers
+   * none but changes how they are shown (a denoiser) returns fields without `kind`, which the
+   * Stage adds to the gatherer's.
    * @param {boolean} frozen whether the clock is frozen (a capture)
-   * @returns {{ kind: string, samples: number, goal: number, precision?: string, steppedUp?: boolean }|null}
+   * @returns {{ kind: string, samples: number, goal: number, precision?: string, steppedUp?: boolean }|object|null}
    */
   sampling(frozen) {
     return null;
   }
 
-  /** Takes the options of Stage.setSampling that concern it: `target`, `samplesPerFrame`, `maxPerFrame`. */
+  /**
+   * Takes the options of Stage.setSampling that concern it: `target`, `samplesPerFrame`,
+   * `maxPerFrame`, `denoise`, `denoiseOverride`.
+   */
   setSampling(options) {}
+
+  /**
+   * Filters what an accumulating part shows: `texture` holds sums (rgb / a is the mean, linear),
+   * `samples` a pixel, at the frame's size. Called by the part that shows them, through
+   * `frame.filter`, after the parts before this one filtered them.
+   * @returns {THREE.Texture|null} a texture in the same form, valid until the next frame; null: unchanged
+   */
+  filter(frame, texture, samples) {
+    return null;
+  }
 
   /**
    * Draws the part's share of a frame. @returns {boolean} true when it drew the frame's output,

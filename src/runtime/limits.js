@@ -78,6 +78,22 @@ export const DEFAULT_TARGET_SAMPLES = 4096;
 /** Samples a still scene gathers when idle and nothing asks for another count; the most it gathers. */
 export const DEFAULT_REFINE_SAMPLES = 16;
 export const MAX_REFINE_SAMPLES = 64;
+/**
+ * The denoiser's fade (docs/runtime.md#denoising): the denoised image in full up to
+ * DENOISE_FULL_SAMPLES a pixel, none from DENOISE_OFF_SAMPLES, linear in log2(samples) between.
+ */
+export const DENOISE_FULL_SAMPLES = 16; // below this the raw mean's noise is what the eye sees
+export const DENOISE_OFF_SAMPLES = 4096; // the default goal: the finished image is the estimate itself
+// A frame filters again once its samples have grown this much since the last filtered one, else shows that one:
+// in software the filter costs 2-3 samples of the path tracer (bench/REPORT.md), so it runs about log(n) times.
+export const DENOISE_REFILTER_GROWTH = 1.25;
+
+/** How much of the denoised image a frame of `samples` a pixel shows: 1 up to DENOISE_FULL_SAMPLES, 0 from DENOISE_OFF_SAMPLES. */
+export function denoiseStrength(samples) {
+  const span = Math.log2(DENOISE_OFF_SAMPLES / DENOISE_FULL_SAMPLES);
+  return Math.min(1, Math.max(0, 1 - Math.log2(Math.max(samples, 1) / DENOISE_FULL_SAMPLES) / span));
+}
+
 /** An idle frame on a page's own canvas draws up to this many samples while they fit FRAME_BUDGET_MS. */
 export const MAX_SAMPLES_PER_FRAME = 8;
 /** While the pointer drags a refined scene, it is drawn at this fraction of each side (12% of the pixels). */

@@ -5,10 +5,15 @@
  */
 import { FloatType, WebGLRenderTarget } from 'three';
 import { Accumulation } from './Accumulation.js';
+import { Denoiser } from './Denoiser.js';
+import { denoiseStrength } from './limits.js';
 import { median } from './stats.js';
 
 /** The stage's Monte Carlo sums (an Accumulator), or null. */
 const sumsOf = (stage) => stage.parts.find((p) => p instanceof Accumulation)?.accumulator ?? null;
+
+/** The stage's denoiser, or null. */
+const denoiserOf = (stage) => stage.parts.find((p) => p instanceof Denoiser) ?? null;
 
 /** A target at the canvas's size, in the accumulation's type for an accumulating scene (it writes sums). */
 function offscreen(stage, type = sumsOf(stage)?.type) {
@@ -182,4 +187,56 @@ export function timeChain(stage, rounds = 9) {
     frame: median(frames),
     overhead: median(ratios) - 1,
   };
+}
+
+/**
+ * The denoiser's image of the sums so far, read back: linear, before the display's tone curve.
+ * It is filtered anew from the sums (whether or not the canvas showed it filtered), at
+ * `strength` (1: denoised only; by default the fade's for the samples, denoiseStrength).
+ * @returns {{ width: number, height: number, samples: number, strength: number, pixels: Float32Array }|null}
+ *   RGBA a pixel, rows from the bottom (a = 1); null without a denoiser, sums or a guide that compiled
+ */
+export function readDenoised(stage, { strength } = {}) {
+  const accumulator = sumsOf(stage);
+  const denoiser = denoiserOf(stage);
+  if (!accumulator?.samples || !denoiser) return null;
+  const { width, height } = accumulator.sums;
+  const { samples } = accumulator;
+  const amount = strength ?? denoiseStrength(samples);
+  const frame = { renderer: stage.renderer, width, height, frozen: stage.clock.frozen };
+  const target = denoiser.run(frame, accumulator.sums.texture, amount);
+  if (!target) return null;
+  const pixels = new Float32Array(width * height * 4);
+  stage.renderer.readRenderTargetPixels(target, 0, 0, width, height, pixels);
+  stage.renderer.setRenderTarget(null);
+  return { width, height, samples, strength: amount, pixels };
+}
+
+/**
+ * Times the denoiser's passes on the sums so far (after two warm-ups), each run followed by a
+ * 1-pixel read, and its guide drawn alone. @returns {{ median: number, samples: number[], guide: number }|null}
+ *   ms per frame's filter (the guide is drawn once per change, apart); null as readDenoised
+ */
+export function timeDenoise(stage, frames = 5) {
+  const accumulator = sumsOf(stage);
+  const denoiser = denoiserOf(stage);
+  if (!accumulator?.samples || !denoiser) return null;
+  const { width, height } = accumulator.sums;
+  const frame = { renderer: stage.renderer, width, height, frozen: true };
+  const pixel = new Float32Array(4);
+  const timed = (body) => {
+    const start = performance.now();
+    const target = body();
+    stage.renderer.readRenderTargetPixels(target, 0, 0, 1, 1, pixel);
+    return performance.now() - start;
+  };
+  if (!denoiser.run(frame, accumulator.sums.texture, 1)) return null;
+  const guide = median(Array.from({ length: 3 }, () => timed(() => denoiser.drawGuide(stage.renderer))));
+  const times = [];
+  for (let i = 0; i < 2 + frames; i++) {
+    const ms = timed(() => denoiser.run(frame, accumulator.sums.texture, 1));
+    if (i >= 2) times.push(ms);
+  }
+  stage.renderer.setRenderTarget(null);
+  return { median: median(times), samples: times, guide };
 }

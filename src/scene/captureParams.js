@@ -8,6 +8,8 @@
  * - size=WxH    the canvas's CSS size in pixels (1..8192 each)
  * - spp=N       samples per pixel an accumulating scene gathers before `ready` resolves;
  *               clamped to [1, 65536] (with a warning)
+ * - denoise=1|0 a scene's denoiser on (under ?spp too) or off (everywhere); not given: on
+ *               while live, off under ?spp (1, on, true or empty; 0, off, false)
  */
 import { MAX_FRAME } from '../runtime/limits.js';
 
@@ -64,11 +66,18 @@ export const CAPTURE_PARSERS = {
     if (clamped !== spp) warn(`clamped to ${clamped} (range ${SPP_RANGE[0]}..${SPP_RANGE[1]})`);
     return clamped;
   },
+  denoise(raw, bad) {
+    const word = raw.trim().toLowerCase();
+    if (['', '1', 'on', 'true'].includes(word)) return true;
+    if (['0', 'off', 'false'].includes(word)) return false;
+    bad('want 1 or 0 (on or off)');
+    return null;
+  },
 };
 
 export function parseCaptureParams(search, warn = console.warn) {
   const params = new URLSearchParams(search);
-  const out = { t: null, frame: null, mouse: null, size: null, spp: null };
+  const out = { t: null, frame: null, mouse: null, size: null, spp: null, denoise: null };
   for (const [name, parse] of Object.entries(CAPTURE_PARSERS)) {
     if (!params.has(name)) continue;
     const raw = params.get(name);

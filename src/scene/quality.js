@@ -84,7 +84,7 @@ export function qualityDefines(quality, values, { live = false, view = 'off' } =
   const declarations = [];
   for (const knob of quality.knobs) {
     const value = values[knob.name];
-    if (value === undefined) continue;
+    if (value === undefined || !knob.define) continue; // a knob only the runtime reads (accumulator)
     if (live && knob.uniform) {
       defines[knob.define] = knob.uniform;
       declarations.push(`uniform ${knob.type === 'int' ? 'int' : 'float'} ${knob.uniform};`);
@@ -154,7 +154,7 @@ export function rebuildScene(stage, scene, state, extraDefines = {}) {
   return stage.setShader(inputs.fragmentShader, inputs.defines, inputs.refinedDefines);
 }
 
-/** Sets the stage's side of the knobs that have one (`accumulator: 'samplesPerFrame'`: see Stage.setSampling). */
+/** Sets the stage's side of the knobs that have one (`accumulator: 'samplesPerFrame'` or `'denoise'`: see Stage.setSampling). */
 export function applyStageKnobs(stage, quality, state) {
   for (const knob of quality?.knobs ?? []) {
     const value = state.values[knob.name];

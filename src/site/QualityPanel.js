@@ -1,5 +1,5 @@
 import GUI from 'lil-gui';
-import { refinedPreset } from '../scene/quality.js';
+import { applyStageKnobs, refinedPreset } from '../scene/quality.js';
 
 /**
  * The quality panel of a demo page (lil-gui): preset, raw knobs, debug view, render scale,
@@ -63,7 +63,9 @@ export class QualityPanel {
         .name(knob.label ?? knob.name)
         .onChange((on) => {
           state.values[knob.name] = on ? 1 : 0;
-          rebuild(state);
+          // A knob only the runtime reads (no define, such as the denoiser's) needs no recompile.
+          if (knob.define) rebuild(state);
+          else applyStageKnobs(this.stage, { knobs: [knob] }, state);
         });
       return;
     }

@@ -12,7 +12,7 @@ import { demoInfo, infoPanel } from './demoInfo.js';
 
 /**
  * Runs a demo page: canvas, info panel, error overlay, the capture contract
- * (?t, ?frame, ?mouse, ?size, ?spp; window.raylab = { ready, errors, stage }) and, in the
+ * (?t, ?frame, ?mouse, ?size, ?spp, ?denoise; window.raylab = { ready, errors, stage }) and, in the
  * dev server, shader hot swaps.
  * @param {{ name: string, fragmentShader: string, uniforms?: object, defines?: object,
  *   accumulate?: { samplesPerFrame?: number, displayShader?: string, exposure?: number },
@@ -53,7 +53,7 @@ export function runDemo(demo) {
   applyPageParams(stage, params, search);
   addPanels({ demo, stage, source, search, capture });
   if (params.t !== null || params.frame !== null) stage.freeze(params.t ?? 0, params.frame ?? 0);
-  stage.setTargetSamples(params.spp);
+  stage.setSampling({ target: params.spp, denoiseOverride: params.denoise }); // ?spp: an estimate, unless ?denoise=1
   if (stage.sampling()?.kind === 'accumulation') showSamples(stage, capture);
   whenDrawn(stage, params.spp).then((frame) => resolveReady({ ...frame, errors }));
   stage.start();

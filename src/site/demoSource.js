@@ -29,6 +29,7 @@ export class DemoSource {
       accumulate: this.demo.accumulate,
       prepasses: this.demo.prepasses,
       draftFirst: this.demo.draftFirst,
+      denoise: this.demo.denoise,
     };
   }
 

@@ -21,6 +21,8 @@ describe('the built site', () => {
     const problems = [];
     page.on('console', (m) => m.type() === 'error' && problems.push(m.text()));
     page.on('requestfailed', (r) => problems.push(`failed: ${r.url()}`));
+    // Tall enough that every card is in view: the thumbnails load lazily.
+    await page.setViewport({ width: 800, height: 4000 });
     await page.goto(siteUrl, { waitUntil: 'networkidle0' });
     const cards = await page.$$eval('.card a', (links) =>
       links.map((a) => ({

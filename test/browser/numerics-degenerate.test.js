@@ -368,7 +368,10 @@ vec4 kernel(vec4 a, vec4 b, int index) {
   sceneFragColor = vec4(0.0);
   sceneMain();
   return sceneFragColor;
-}`;
+}
+// The read-back's own main reads the real gl_FragCoord (its texel).
+#undef gl_FragColor
+#undef gl_FragCoord`;
 }
 
 describe('demos with the mouse outside the canvas and a 1 x 1 canvas', () => {

@@ -90,7 +90,12 @@ describe('the demo pages, made from one shell', () => {
 
   it("is the page of each fixture scene (a main.js, no index.html), and not of a fixture's own page", () => {
     const folders = shellFolders(ROOT, 'fixtures');
-    expect(folders.sort()).toEqual(['fixtures/broken-shader/', 'fixtures/depth-range/', 'fixtures/empty/']);
+    expect(folders.sort()).toEqual([
+      'fixtures/broken-shader/',
+      'fixtures/denoise/',
+      'fixtures/depth-range/',
+      'fixtures/empty/',
+    ]);
     const plugin = demoPages(ROOT, folders);
     for (const folder of folders) expect(plugin.load(path.join(ROOT, folder, 'index.html'))).toBe(demoShell({}));
     expect(plugin.load(path.join(ROOT, 'fixtures/element/index.html'))).toBe(null);

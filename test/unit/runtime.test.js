@@ -82,12 +82,31 @@ describe('parseCaptureParams', () => {
       mouse: [0.6, 0.5],
       size: [320, 180],
       spp: 64,
+      denoise: null,
       warnings: [],
     });
   });
 
   it('gives null for what is not there', () => {
-    expect(parse('')).toEqual({ t: null, frame: null, mouse: null, size: null, spp: null, warnings: [] });
+    expect(parse('')).toEqual({
+      t: null,
+      frame: null,
+      mouse: null,
+      size: null,
+      spp: null,
+      denoise: null,
+      warnings: [],
+    });
+  });
+
+  it.each([
+    ['?denoise=1', true],
+    ['?denoise=on', true],
+    ['?denoise', true],
+    ['?denoise=0', false],
+    ['?denoise=off', false],
+  ])('%s reads as %s', (search, denoise) => {
+    expect(parse(search)).toMatchObject({ denoise, warnings: [] });
   });
 
   it.each([
@@ -121,6 +140,7 @@ describe('parseCaptureParams', () => {
     ['?size=0x0', 'size'],
     ['?size=320', 'size'],
     ['?size=99999x10', 'size'],
+    ['?denoise=2', 'denoise'],
   ])('%s: a warning and the default', (search, name) => {
     const result = parse(search);
     expect(result[name]).toBeNull();
