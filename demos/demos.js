@@ -60,6 +60,14 @@ export const demos = [
     capture: 'spp=64',
   },
   {
+    slug: 'studio',
+    title: 'Sun and sky',
+    description:
+      'Path traced under an open sky: rough copper, polished gold and glass on marble tiles, lit by a sampled sun.',
+    // 16 samples a frame: the same samples as one a frame, in fewer frames (less wall time).
+    capture: 'spp=64&spf=16',
+  },
+  {
     slug: 'spheres',
     title: 'Spheres',
     description:
