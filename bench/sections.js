@@ -194,30 +194,92 @@ export function exportSection(rows) {
   ];
 }
 
-/** The path tracer's error at equal time, each integrator against the old one. */
+/** The path tracer: convergence and fireflies against the baseline's, the denoiser, the clamp, equal time. */
 export function pathtraceSection(p) {
-  const [old] = p.rows;
   return [
-    '## Path tracer: error at equal time',
+    '## Path tracer: convergence, fireflies, denoising',
     '',
-    `The Cornell box at ${p.size.join('×')}, the balanced preset (8 bounces). The reference has the same 8 bounces (so the error is each integrator's noise, and the clamp's bias), MIS and no clamp, at ${p.reference.samples} samples. Each integrator gathers samples for the wall time NEE alone needs for ${p.budget}; its mean radiance (the accumulation's sum / count, float32) is compared with the reference's: RMSE over pixels and channels, linear. The clamp caps the luminance of each contribution after the first bounce: it trades bias for the fireflies of paths through the glass and off the mirror. Low-discrepancy first samples take each pixel's jitter and its first diffuse hit's light and BSDF samples from a 6D Kronecker sequence (R6), rotated per pixel (shaders/path/kroneckerSample.glsl); the reference does not, so that its noise and theirs are independent.`,
+    `The Cornell box at ${p.size.join('×')}, the balanced preset (8 bounces), against the integrator of ${p.baseline} (MIS, low-discrepancy first samples, no regularisation), measured in the same run. Errors are RMSE over pixels and channels of the mean radiance, linear and on the display's 0..255 scale (ACES and sRGB, as the page shows it), and the share of pixels off by more than 48/255 in some channel. **Own**: against the integrator's own ${p.curves[0].referenceSamples}-sample image, so the error is its noise (that image holds the run's samples: this lowers an RMSE by the factor √(1 − n/N), at most 3% here). **Truth**: against the unregularised integrator at ${p.truthSamples} samples, so the error counts the regularisation's bias too. docs/path-tracing.md says what each method does.`,
     '',
-    "| integrator | samples in the time | ms | RMSE | NEE alone's RMSE / this |",
-    '| --- | --- | --- | --- | --- |',
-    ...p.rows.map(
-      (r) => `| ${r.label} | ${r.samples} | ${fmt(r.ms, 0)} | ${exp(r.rmse)} | ${fmt(old.rmse / r.rmse, 2)}× |`,
-    ),
-    '',
-    ...pathtraceVerdict(p.rows),
+    ...convergenceTable(p.curves),
+    ...pathtraceVerdicts(p.curves),
+    ...denoiserTable(p.denoised),
+    ...clampTable(p.clamped),
+    ...equalTimeTable(p.timed),
   ];
 }
 
-function pathtraceVerdict([old, ...rows]) {
-  const unclamped = rows.filter((r) => !/clamp/.test(r.id));
-  const best = unclamped.reduce((a, b) => (b.rmse < a.rmse ? b : a));
-  const ratio = old.rmse / best.rmse;
+function convergenceTable(curves) {
+  const cell = (e) => `${exp(e.linear)} · ${fmt(e.display, 2)} · ${pct(e.off48, 2)}`;
   return [
-    `The best unbiased integrator at equal time, ${best.label}, has ${fmt(ratio, 2)}× lower error than NEE alone: the goal "at least 2×" **${ratio >= 2 ? 'holds' : 'does not hold'}**.`,
+    '| integrator | samples | own: linear · display · >48 | truth: linear · display · >48 |',
+    '| --- | --- | --- | --- |',
+    ...curves.flatMap((c) =>
+      c.points.map((pt) => `| ${c.label} | ${pt.samples} | ${cell(pt.own)} | ${cell(pt.truth)} |`),
+    ),
+    '',
+    '| integrator | slope of own RMSE, linear | slope, display | its own reference against the truth: linear · display |',
+    '| --- | --- | --- | --- |',
+    ...curves.map(
+      (c) =>
+        `| ${c.label} | ${fmt(c.slope.linear, 3)} | ${fmt(c.slope.display, 3)} | ${exp(c.bias.linear)} · ${fmt(c.bias.display, 2)} |`,
+    ),
+    '',
+  ];
+}
+
+function pathtraceVerdicts([before, today]) {
+  const at = (c, n) => c.points.find((pt) => pt.samples === n) ?? c.points[c.points.length - 1];
+  const [b, t] = [at(before, 64), at(today, 64)];
+  const holds = (ok) => (ok ? 'holds' : 'does not hold');
+  const inRange = today.slope.linear >= -0.65 && today.slope.linear <= -0.4;
+  return [
+    `- Slope within −0.4 to −0.65: ${fmt(today.slope.linear, 3)} linear (${fmt(today.slope.display, 3)} on the display scale, where the tone curve bends the error) **${holds(inRange)}**; before, ${fmt(before.slope.linear, 3)}.`,
+    `- RMSE at ${t.samples} samples at most half of before's: own ${fmt(t.own.display / b.own.display, 2)}× on the display scale, ${fmt(t.own.linear / b.own.linear, 2)}× linear; against the truth ${fmt(t.truth.display / b.truth.display, 2)}× display, ${fmt(t.truth.linear / b.truth.linear, 2)}× linear. **${holds(t.truth.display <= b.truth.display / 2)}** against the truth on the display scale.`,
+    `- Pixels off by more than 48/255 at ${t.samples} samples at most a quarter of before's: ${pct(t.own.off48, 2)} against ${pct(b.own.off48, 2)} (own), ${pct(t.truth.off48, 2)} against ${pct(b.truth.off48, 2)} (truth) **${holds(t.truth.off48 <= b.truth.off48 / 4)}**.`,
+    '',
+  ];
+}
+
+function denoiserTable(rows) {
+  return [
+    "The denoiser (src/runtime/Denoiser.js) on today's integrator, against its own reference (display scale, then linear); the fade's strength is what the page shows at that count. Its cost is one filter of the frame (median of 5).",
+    '',
+    '| samples | raw | denoised (strength 1) | faded (strength) | truth: raw · denoised | filter ms |',
+    '| --- | --- | --- | --- | --- | --- |',
+    ...rows.map(
+      (r) =>
+        `| ${r.samples} | ${fmt(r.raw.display, 2)} · ${exp(r.raw.linear)} | ${fmt(r.denoised.display, 2)} · ${exp(r.denoised.linear)} | ${fmt(r.faded.display, 2)} · ${exp(r.faded.linear)} (${fmt(r.faded.strength, 2)}) | ${fmt(r.truth.raw, 2)} · ${fmt(r.truth.denoised, 2)} | ${fmt(r.ms, 0)} |`,
+    ),
+    '',
+  ];
+}
+
+function clampTable(rows) {
+  return [
+    "The firefly clamp (a knob, off in every preset) on today's integrator: its error at 64 samples and at the longer run, and the energy it loses (the long run's mean radiance against the reference's): its bias.",
+    '',
+    '| clamp | 64 samples: display · linear | long run: display · linear | energy |',
+    '| --- | --- | --- | --- |',
+    ...rows.map(
+      (r) =>
+        `| ${r.clamp} | ${fmt(r.at64.display, 2)} · ${exp(r.at64.linear)} | ${fmt(r.long.display, 2)} · ${exp(r.long.linear)} | ${pct(r.energy, 2)} |`,
+    ),
+    '',
+  ];
+}
+
+function equalTimeTable(rows) {
+  const cell = (e) => `${fmt(e.display, 2)} · ${exp(e.linear)}`;
+  return [
+    'Error against the truth after the same wall time, at the default preset (one sample a frame), display scale then linear; the denoised image is filtered once at the end, its time taken from the budget.',
+    '',
+    '| time | before | today | today, denoised (strength) | samples: before · today |',
+    '| --- | --- | --- | --- | --- |',
+    ...rows.map(
+      (r) =>
+        `| ${fmt(r.ms / 1000, 0)} s | ${cell(r.baseline)} | ${cell(r.today)} | ${cell(r.denoised)} (${fmt(r.denoised.strength, 2)}) | ${r.baseline.samples} · ${r.today.samples} |`,
+    ),
     '',
   ];
 }
