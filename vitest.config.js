@@ -10,6 +10,8 @@ const EXTRA = [
   'test/browser/accumulation.test.js',
   'test/browser/shadertoyInputs.test.js',
   'test/browser/liveInputs.test.js',
+  'test/browser/denoise.test.js',
+  'test/browser/studio.test.js',
 ];
 
 export default defineConfig({
