@@ -15,19 +15,10 @@ uniform int samples; // samples per pixel accumulated before this frame (the run
 #pragma glslify: lookAt = require('../../shaders/raymarch/lookAt.glsl')
 #pragma glslify: cameraRay = require('../../shaders/raymarch/cameraRay.glsl')
 #pragma glslify: orbitEye = require('../../shaders/raymarch/orbitEye.glsl')
-#pragma glslify: randomSeed = require('../../shaders/path/randomSeed.glsl')
-#pragma glslify: random01 = require('../../shaders/path/random01.glsl')
-#pragma glslify: kroneckerSample = require('../../shaders/path/kroneckerSample.glsl')
 #pragma glslify: orthonormalBasis = require('../../shaders/path/orthonormalBasis.glsl')
 #pragma glslify: gradientNoise2D = require('../../shaders/noise/gradientNoise2D.glsl')
 #pragma glslify: fbm2D = require('../../shaders/noise/fbm2D.glsl', noise = gradientNoise2D)
 
-#ifndef PATH_SAMPLES
-#define PATH_SAMPLES 1
-#endif
-#ifndef PATH_LDS
-#define PATH_LDS 0
-#endif
 #define PATH_ROUGH 1
 #define PATH_IOR 1.5
 
@@ -173,7 +164,7 @@ float sceneLightPdf(vec3 p, vec3 wi, float t, int lightId) {
   return 1.0 - dot(wi, SUN_DIR) <= SUN_ONE_MINUS_COS ? 1.0 / SUN_SOLID_ANGLE : 0.0;
 }
 
-#pragma glslify: pathTrace = require('../../shaders/path/pathTrace.glsl', intersect = sceneIntersect, material = sceneMaterial, environment = sceneEnvironment, sampleLight = sceneSampleLight, lightPdf = sceneLightPdf)
+#pragma glslify: pathPixel = require('../../shaders/path/pathPixel.glsl', intersect = sceneIntersect, material = sceneMaterial, environment = sceneEnvironment, sampleLight = sceneSampleLight, lightPdf = sceneLightPdf)
 #pragma glslify: pathGuide = require('../../shaders/path/pathGuide.glsl', intersect = sceneIntersect, material = sceneMaterial)
 
 void main() {
@@ -187,21 +178,5 @@ void main() {
   gl_FragColor = pathGuide(eye, cameraRay(camera, gl_FragCoord.xy, resolution, FOV));
   return;
 #endif
-  vec3 sum = vec3(0.0);
-  for (int s = 0; s < PATH_SAMPLES; s++) {
-    uint rng = randomSeed(uvec2(gl_FragCoord.xy), uint(samples + s));
-#if PATH_LDS
-    // The pixel's samples spread evenly over jitter and the first hit's light and BSDF samples.
-    vec2 jitter, uLight, uBsdf;
-    kroneckerSample(uint(samples + s), randomSeed(uvec2(gl_FragCoord.xy), 0xffffffffu), jitter, uLight, uBsdf);
-    vec3 rd = cameraRay(camera, gl_FragCoord.xy + jitter - 0.5, resolution, FOV);
-    sum += pathTrace(eye, rd, rng, vec4(uLight, uBsdf), float(samples + s));
-#else
-    // Jitter within the pixel: the accumulation is also the antialiasing.
-    vec2 jitter = vec2(random01(rng), random01(rng)) - 0.5;
-    vec3 rd = cameraRay(camera, gl_FragCoord.xy + jitter, resolution, FOV);
-    sum += pathTrace(eye, rd, rng, vec4(-1.0), float(samples + s));
-#endif
-  }
-  gl_FragColor = vec4(sum, float(PATH_SAMPLES));
+  gl_FragColor = pathPixel(eye, camera, FOV, gl_FragCoord.xy, resolution, samples);
 }
