@@ -1,8 +1,9 @@
 import { defineConfig } from 'vitest/config';
 
 // Slow suites CI runs after `npm test` (`npm run test:extra`): the live editor, the fuzzing
-// of hostile input, the path tracer's Monte Carlo statistics and accumulation, and Shadertoy's
-// media edges (loads that wait out their 10 s deadline) and live inputs (a browser of their own).
+// and the attack pages of hostile input, the path tracer's Monte Carlo statistics and
+// accumulation, the pruning pre-passes' cone march, and Shadertoy's media edges (loads that
+// wait out their 10 s deadline) and live inputs (a browser of their own).
 const EXTRA = [
   'test/browser/editor.test.js',
   'test/browser/fuzz.test.js',
@@ -12,6 +13,8 @@ const EXTRA = [
   'test/browser/liveInputs.test.js',
   'test/browser/denoise.test.js',
   'test/browser/studio.test.js',
+  'test/browser/hostile.test.js',
+  'test/browser/cone.test.js',
 ];
 
 export default defineConfig({

@@ -81,6 +81,31 @@ export interface SnapshotOptions {
   onProgress?: (done: number, total: number) => void;
   /** The file handed over in chunks as it is encoded, each written at `position` (awaited); the export then resolves to null. */
   onData?: (chunk: Uint8Array, position: number) => unknown;
+  /** A Shadertoy program's buffer state (of an earlier frame, this size and fps) that the first frame's buffers start from instead of frame 0. */
+  state?: BufferState;
+  /** Handed the program's buffer state after the last frame (encode it as a file with the exporter's `encodeState`). */
+  onState?: (state: BufferState) => unknown;
+}
+
+/** A Shadertoy program's buffers after a frame: what `raylab render --save-state` writes. */
+export interface BufferState {
+  /** A hash of the buffers' code and samplers. */
+  program: string;
+  frame: number;
+  /** The frame's time, in seconds. */
+  time: number;
+  fps: number;
+  width: number;
+  height: number;
+  /** Each buffer's newest frame: RGBA texels, rows from the bottom (6 faces for a cube). */
+  buffers: {
+    name: string;
+    width: number;
+    height: number;
+    faces: 1 | 6;
+    type: 'float' | 'half';
+    data: Float32Array | Uint16Array;
+  }[];
 }
 
 /** Options of el.record(). */
@@ -89,10 +114,12 @@ export interface RecordOptions extends Omit<SnapshotOptions, 'time' | 'frame' | 
   fps?: number;
   /** Seconds (default 2): fps × duration frames. */
   duration?: number;
-  /** The first frame's time (default 0). */
+  /** The first frame's time (default: startFrame / fps, so frame n is at n / fps exactly). */
   start?: number;
   /** The first frame's `frame` uniform (default start × fps). */
   startFrame?: number;
+  /** A video's comment tag. */
+  comment?: string;
   /** The container (default 'webm'): VP9, AV1 or VP8 in WebM; H.264, VP9 or AV1 in MP4; or a GIF. */
   format?: 'webm' | 'mp4' | 'gif';
   /** The video's sound track (default `el.audio`, a Sound tab): Opus in WebM, AAC or Opus in MP4; null for none. */

@@ -304,8 +304,10 @@ export interface TestScenesOptions {
   goldens?: string;
   /** false: run no `glslify.transform` module a package.json names (default true, as glslify). */
   packageTransforms?: boolean;
-  /** Called before each scene, and once at the end with done === total. */
+  /** Called before each scene, and once at the end with done === total (total: the scenes selected). */
   onProgress?: (done: number, total: number, scene: string) => void;
+  /** Given every scene's name (sorted, as rows name them), the ones to test: a shard's (see shardNames). */
+  select?: (names: string[]) => string[];
 }
 
 /** One scene's outcome. */
@@ -326,8 +328,103 @@ export interface SceneTestRow {
 export declare function findScenes(dir: string): string[];
 /** Where a scene's golden lives: `<goldens>/<its path under dir, extension dropped>.png`. */
 export declare function goldenFor(dir: string, scene: string, goldens?: string): string;
-/** Captures every scene under `dir` and checks it against its golden; `ok` is false when none was found. */
-export declare function testScenes(
-  dir: string,
-  options?: TestScenesOptions,
-): Promise<{ rows: SceneTestRow[]; ok: boolean }>;
+/** What testScenes() gives. */
+export interface TestScenesResult {
+  /** A row per scene tested, in name order. */
+  rows: SceneTestRow[];
+  /** Every row passed; false when no scene was found, true when some were but none was selected. */
+  ok: boolean;
+  /** The scenes under `dir`, selected or not. */
+  found: number;
+}
+
+/** Captures every scene under `dir` (or those `select` picks) and checks it against its golden. */
+export declare function testScenes(dir: string, options?: TestScenesOptions): Promise<TestScenesResult>;
+
+// shard.js
+
+/** One of N parts of a run, 1-based. */
+export interface Shard {
+  /** Which part, 1..total. */
+  index: number;
+  /** How many parts, 1..MAX_SHARDS. */
+  total: number;
+}
+
+/** The most shards parseShard takes (1000). */
+export declare const MAX_SHARDS: number;
+/** The version of the durations file (1). */
+export declare const DURATIONS_VERSION: number;
+/** `"i/N"` → `{ index, total }`; throws an error naming `--shard` otherwise. */
+export declare function parseShard(text: string): Shard;
+/** Contiguous runs of `names`, sizes differing by at most 1, the longer first (Playwright's split). */
+export declare function splitByCount(names: string[], total: number): string[][];
+/** Longest first to the least loaded shard; a name without a duration weighs the mean of the known ones. */
+export declare function splitByDurations(names: string[], durations: Record<string, number>, total: number): string[][];
+/** The names `shard` tests: by `durations` when given, else by count. The same on every machine. */
+export declare function shardNames(names: string[], shard: Shard, durations?: Record<string, number> | null): string[];
+/** A durations file's durations, or null and a warning saying why (missing, unreadable, malformed). */
+export declare function readDurations(file: string): {
+  durations: Record<string, number> | null;
+  warning: string | null;
+};
+/** Writes `{ version: 1, durations: { scene: ms } }` from a run's rows. */
+export declare function writeDurations(file: string, rows: { scene: string; ms: number }[]): void;
+
+// report.js
+
+/** The version of the report (1). */
+export declare const REPORT_VERSION: number;
+
+/** What `raylab test --report json` writes: one run, or one shard of it. */
+export interface TestReport {
+  /** REPORT_VERSION. */
+  version: number;
+  /** What wrote it. */
+  tool: 'raylab';
+  /** The shard; null for an unsharded run (or a merge). */
+  shard: Shard | null;
+  /** The scenes found before sharding. */
+  scenes: number;
+  /** The scenes this run was given. */
+  assigned: string[];
+  /** When it started, ISO 8601. */
+  started: string;
+  /** Its wall time in milliseconds. */
+  ms: number;
+  /** Its rows, in the order tested. */
+  rows: SceneTestRow[];
+  /** Whether every row passed (false when no scene was found). */
+  ok: boolean;
+}
+
+/** A merge of shards' reports: an unsharded run's report, with a line per shard. */
+export interface MergedReport extends TestReport {
+  /** Each shard's count of scenes, passed and failed, and its wall time. */
+  shards: (Shard & { scenes: number; passed: number; failed: number; ms: number })[];
+}
+
+/** A folder of reports raylab cannot merge (`raylab test --merge` exits 2). */
+export declare class ReportError extends Error {}
+/** Whether a row passes: 'pass', 'new' or 'updated'. */
+export declare function rowPasses(row: { status: string }): boolean;
+/** `<dir>/raylab-report.json`, or `<dir>/raylab-report-<i>-of-<N>.json` for a shard. */
+export declare function defaultReportFile(dir: string, shard: Shard | null): string;
+/** A run's report. */
+export declare function makeReport(run: {
+  shard: Shard | null;
+  scenes: number;
+  assigned: string[];
+  started: Date;
+  ms: number;
+  rows: SceneTestRow[];
+}): TestReport;
+/** Writes a report as JSON, making its folder. */
+export declare function writeReport(file: string, report: TestReport): void;
+/** The raylab reports in a folder, and a warning per other JSON file; throws ReportError on a malformed report. */
+export declare function readReports(folder: string): {
+  reports: { file: string; report: TestReport }[];
+  warnings: string[];
+};
+/** Merges shards 1..N of one run; throws ReportError saying which when totals differ, shards overlap, repeat or are missing. */
+export declare function mergeReports(reports: { file: string; report: TestReport }[]): MergedReport;

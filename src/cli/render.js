@@ -57,7 +57,7 @@ async function open(browser, target, options) {
  * in chunks. A recording of a stage that a <raylab-scene> hosts goes through `el.record`, so
  * that a Shadertoy program's Sound tab is its track as there; `audio: false` records none.
  */
-async function exportInPage({ kind, options, chunkBytes, audio }) {
+async function exportInPage({ kind, options, chunkBytes, audio, stateBytes, saveState }) {
   const base64 = (bytes) =>
     new Promise((resolve, reject) => {
       const reader = new FileReader();
@@ -80,6 +80,22 @@ async function exportInPage({ kind, options, chunkBytes, audio }) {
     window.raylab?.stage && window.raylab.exporter ? await window.raylab.exporter() : await scene.exporter();
   const stage = window.raylab?.stage ?? scene.stage;
   const settings = { ...options, onProgress: (done, total) => window.raylabRenderProgress?.(done, total) };
+  if (stateBytes) {
+    if (!module.decodeState) throw new Error('this page cannot start from a state (its exporter predates states)');
+    const bytes = new Uint8Array(stateBytes);
+    for (let at = 0; at < stateBytes; at += chunkBytes) {
+      const part = Uint8Array.from(atob(await window.raylabRenderRead(at, chunkBytes)), (c) => c.charCodeAt(0));
+      bytes.set(part, at);
+    }
+    settings.state = module.decodeState(bytes);
+  }
+  if (saveState) {
+    if (!module.encodeState) throw new Error('this page cannot save a state (its exporter predates states)');
+    settings.onState = async (state) => (
+      await writeBlob(module.encodeState(state), -1),
+      await window.raylabRenderClose(-1)
+    );
+  }
   if (kind === 'sequence' && !module.recordFrames) {
     for (let k = 0; k < options.count; k++) {
       const still = { ...settings, time: options.start + k / options.fps, frame: options.startFrame + k };
@@ -103,6 +119,23 @@ async function exportInPage({ kind, options, chunkBytes, audio }) {
   if (blob) await writeBlob(blob, 0);
   await window.raylabRenderClose(0);
 }
+
+/**
+ * The frames shard `index` of `total` renders: its contiguous share of [first, end), the
+ * shares' sizes differing by one at most; all of them without a shard.
+ */
+export function shardOf([first, end], shard, kind = 'sequence') {
+  if (!shard) return [first, end];
+  if (kind === 'still') throw new Error('--shard splits the frames of a video or a PNG sequence: a still has one');
+  const { index, total } = shard;
+  const count = end - first;
+  if (total > count) throw new Error(`--shard ${index}/${total}: more shards than the ${count} frames`);
+  const at = (i) => first + Math.floor((i * count) / total);
+  return [at(index - 1), at(index)];
+}
+
+/** A video's comment tag: its frames and rate, which `--join` orders and checks chunks by. */
+export const chunkComment = ([first, end], fps) => `raylab frames ${first}:${end} fps ${fps}`;
 
 /** The caps a render's options must keep to (limits.js exportProblem), checked before Chromium starts. */
 function renderProblem(kind, { spp, fps, frame }, [first, last]) {
@@ -180,12 +213,17 @@ export async function render(target, options) {
   const frames = options.frames ?? [0, Math.round(options.fps * 2)];
   const problem = renderProblem(sink.kind, options, frames);
   if (problem) throw new RangeError(`raylab render: ${problem}`);
-  const [first, last] = frames;
+  const [first, last] = shardOf(frames, options.shard, sink.kind);
   const chunkBytes = Math.max(1024, Math.round(options.chunkBytes ?? EXPORT_CHUNK_BYTES));
   const frameFile = (k) =>
     path.join(options.output, `frame-${String(first + k).padStart(5, '0')}${SINKS[sink.frame].extension}`);
   const fileOf = (k) =>
-    sink.kind === 'sequence' ? k >= 0 && k < last - first && frameFile(k) : k === 0 && options.output;
+    k === -1 && options.saveState
+      ? options.saveState
+      : sink.kind === 'sequence'
+        ? k >= 0 && k < last - first && frameFile(k)
+        : k === 0 && options.output;
+  const state = options.state ? fs.readFileSync(options.state) : null;
   const files = fileWriter(fileOf, options.onChunk);
   const browser = await launch();
   try {
@@ -193,20 +231,24 @@ export async function render(target, options) {
     await page.exposeFunction('raylabRenderProgress', (done, total) => options.onProgress?.(done, total));
     await page.exposeFunction('raylabRenderWrite', (k, position, data) => files.write(k, position, data));
     await page.exposeFunction('raylabRenderClose', (k) => files.close(k));
+    await page.exposeFunction('raylabRenderRead', (at, length) => state.subarray(at, at + length).toString('base64'));
     const base = { width, height, spp: options.spp };
     const still = {
       ...base,
       time: options.time,
       ...(options.frame === undefined || options.frame === null ? {} : { frame: options.frame }),
     };
-    const recording = { ...base, fps: options.fps, start: first / options.fps, startFrame: first };
+    const recording = { ...base, fps: options.fps, startFrame: first };
+    const comment = chunkComment([first, last], options.fps);
     const settings = {
       still,
-      video: { ...recording, format, duration: (last - first) / options.fps },
+      video: { ...recording, format, duration: (last - first) / options.fps, comment },
       sequence: { ...recording, duration: (last - first) / options.fps, count: last - first },
     }[sink.kind];
     const audio = options.audio !== false;
-    await page.evaluate(exportInPage, { kind: sink.kind, options: settings, chunkBytes, audio });
+    const saveState = Boolean(options.saveState);
+    const stateBytes = state?.length ?? 0;
+    await page.evaluate(exportInPage, { kind: sink.kind, options: settings, chunkBytes, audio, stateBytes, saveState });
     return files.written;
   } catch (error) {
     // A video or a still cut short is no file; a sequence's frames finished so far are, the one cut short is not.

@@ -172,10 +172,17 @@ class ExportBuffers {
     this.chain = new BufferChain(part.stage.renderer, { quad: part.stage.quad, buffers: part.specs });
     this.chain.compile(); // the part's own compile reported the errors
     this.drawn = null; // the size and fps of the frame last drawn
+    this.frame = null; // the frame last drawn, and its time
+    this.time = null;
+    this.program = programHash(part.specs);
   }
 
-  /** @param {{ width: number, height: number, changed: boolean, step?: boolean, fps?: number }} frame */
-  draw({ width, height, changed, step = false, fps = SIMULATED_FPS }) {
+  /**
+   * @param {{ width: number, height: number, changed: boolean, step?: boolean, fps?: number, state?: object|null }} frame
+   *   state: a snapshot (`state()`'s) of an earlier frame of this program at this size and
+   *   fps, which a simulated frame starts from instead of cleared buffers at frame 0
+   */
+  draw({ width, height, changed, step = false, fps = SIMULATED_FPS, state = null }) {
     const { chain, part } = this;
     const { uniforms } = part.stage;
     const drawn = `${width}x${height}@${fps}`;
@@ -185,16 +192,54 @@ class ExportBuffers {
       chain.resize(width, height);
       if (step && this.drawn === drawn)
         withFrameClock(uniforms, uniforms.iFrame.value, uniforms.iTime.value, fps, () => chain.draw());
-      else simulate(chain, uniforms, fps);
+      else simulate(chain, uniforms, fps, state && this.checked(state, { width, height, fps }));
       this.drawn = drawn;
+      this.frame = uniforms.iFrame.value;
+      this.time = uniforms.iTime.value;
     }
     chain.bind(uniforms, part.imageReads);
     return false;
   }
 
+  /** `state` when it is this program's, at this size and fps, from before the frame drawn; else an error saying what differs. */
+  checked(state, { width, height, fps }) {
+    const { iFrame, iTime } = this.part.stage.uniforms;
+    const frame = iFrame.value;
+    const at = iTime.value - (frame - state.frame) / fps; // the time this render gives the state's frame
+    const hint =
+      " (a still's buffers step at 60 fps, at its own time: save a state from a recording at the render's fps)";
+    const problem =
+      (state.program !== this.program && "it is of another program (its buffers' code or samplers differ)") ||
+      ((state.width !== width || state.height !== height) &&
+        `it is ${state.width}×${state.height}, the render ${width}×${height}`) ||
+      (state.fps !== fps && `it is at ${state.fps} fps, the render at ${fps}${hint}`) ||
+      (!(state.frame < frame) && `it is of frame ${state.frame}, not before the first frame rendered (${frame})`) ||
+      (Math.abs(state.time - at) > 1e-6 &&
+        `its frame ${state.frame} is at ${state.time} s, the render's at ${at} s${hint}`);
+    if (problem) throw new Error(`cannot start from the state: ${problem}`);
+    return state;
+  }
+
+  /** The buffers' newest frames, with what they are of: the program, size, fps and frame. */
+  state() {
+    if (this.frame === null) throw new Error('no frame drawn yet: no state to save');
+    const [width, height] = [this.chain.width, this.chain.height];
+    const fps = Number(this.drawn.split('@')[1]);
+    const { program, frame, time } = this;
+    return { program, frame, time, fps, width, height, buffers: this.chain.readState() };
+  }
+
   dispose() {
     this.chain.dispose();
   }
+}
+
+/** A short hash of the buffers' code and samplers (FNV-1a, 32 bits, hex): a state fits the program it came from. */
+function programHash(specs) {
+  const text = JSON.stringify(specs.map(({ name, source, sampler, cube }) => [name, source, sampler ?? null, cube]));
+  let hash = 0x811c9dc5;
+  for (let i = 0; i < text.length; i++) hash = Math.imul(hash ^ text.charCodeAt(i), 0x01000193) >>> 0;
+  return hash.toString(16).padStart(8, '0');
 }
 
 let warned = null;
@@ -213,12 +258,20 @@ function withFrameClock(uniforms, frame, time, fps, body) {
   }
 }
 
-/** Frames 0..N of the buffers from cleared targets, N the frozen frame, the last at the frozen time, 1 / fps apart. */
-function simulate(chain, uniforms, fps = SIMULATED_FPS) {
+/**
+ * Frames 0..N of the buffers from cleared targets, N the frozen frame, the last at the frozen
+ * time, 1 / fps apart; or, from a state of frame S, frames S+1..N on it. Frame k's time is
+ * the frozen time's frame-0 time plus k / fps, so that a frame's time is the same whether it
+ * was simulated or stepped to (time k / fps exactly when the frozen time is N / fps).
+ */
+function simulate(chain, uniforms, fps = SIMULATED_FPS, state = null) {
   const [frame, time] = [uniforms.iFrame.value, uniforms.iTime.value];
-  if (frame > MAX_SIMULATED_FRAMES)
-    warnOnce(`frame=${frame}: buffers simulated for frames 0..${MAX_SIMULATED_FRAMES} only`);
+  const from = state ? state.frame + 1 : 0;
+  if (frame - from > MAX_SIMULATED_FRAMES)
+    warnOnce(`frame=${frame}: buffers simulated for frames ${from}..${from + MAX_SIMULATED_FRAMES} only`);
   chain.clear();
-  for (let k = 0; k <= Math.min(frame, MAX_SIMULATED_FRAMES); k++)
-    withFrameClock(uniforms, k, time - (frame - k) / fps, fps, () => chain.draw());
+  if (state) chain.writeState(state.buffers);
+  const zero = time - frame / fps;
+  for (let k = from; k <= Math.min(frame, from + MAX_SIMULATED_FRAMES); k++)
+    withFrameClock(uniforms, k, zero + k / fps, fps, () => chain.draw());
 }

@@ -11,6 +11,7 @@ import { openSink } from './openSink.js';
 import { formatsOf, SINKS } from './sinks.js';
 
 export { exportSizeProblem } from '../runtime/Exporter.js';
+export { decodeState, encodeState } from './state.js';
 export { MAX_EXPORT_PIXELS } from '../runtime/limits.js';
 
 /** The formats `record` encodes. */
@@ -32,8 +33,11 @@ function check(...problems) {
 /**
  * A PNG of the scene. @param {{ width?: number, height?: number, spp?: number, time?: number,
  * frame?: number, signal?: AbortSignal, onProgress?: (done: number, total: number) => void,
- * onData?: (chunk: Uint8Array, position: number) => unknown }} options
- *   onData: the file handed over in chunks (each awaited) instead of returned
+ * onData?: (chunk: Uint8Array, position: number) => unknown, state?: object,
+ * onState?: (state: object) => unknown }} options
+ *   onData: the file handed over in chunks (each awaited) instead of returned; state: a
+ *   program's buffer state (decodeState's) to simulate the frame from; onState: handed the
+ *   buffers' state after the frame (encodeState writes it as a file)
  * @returns {Promise<Blob|null>} the PNG; null when it went to onData
  */
 export async function snapshot(stage, options = {}) {
@@ -41,6 +45,7 @@ export async function snapshot(stage, options = {}) {
   try {
     const size = sizeOf(stage, options);
     const image = await exporter.still({ ...options, ...size, time: options.time ?? stage.uniforms.time.value });
+    if (options.onState) await options.onState(exporter.state());
     const sink = await openSink(STILL, size);
     await sink.add(image, 0);
     return await handOver(await sink.finish(), options.onData);
@@ -51,7 +56,10 @@ export async function snapshot(stage, options = {}) {
 
 /**
  * Frames at `start + k / fps` for k = 0 … fps × duration − 1, encoded; the `frame` uniform is
- * startFrame + k (default: start × fps, rounded).
+ * startFrame + k (default: start × fps, rounded). Given startFrame and no start, frame n is at
+ * n / fps exactly, so that frames of a render split in shards are at the same times as in one.
+ * `state` and `onState` as snapshot's: the first frame's buffers start from it, the last's are handed over.
+ * `comment`: a video's comment tag (what `raylab render --join` reads a chunk's frames from).
  * @param {{ fps?: number, duration?: number, start?: number, startFrame?: number, width?: number, height?: number,
  *   format?: 'webm'|'mp4'|'gif', spp?: number, signal?: AbortSignal,
  *   onProgress?: (done: number, total: number) => void,
@@ -71,13 +79,20 @@ export async function record(stage, options = {}) {
     exporter.checkPrepasses(plan.size.width, plan.size.height);
     const sound =
       audio && SINKS[format].kind === 'video' ? { sampleRate: audio.sampleRate, numberOfChannels: 2 } : null;
-    const sink = await openSink(format, { ...plan.size, fps: plan.fps, onData, audio: sound });
+    const sink = await openSink(format, {
+      ...plan.size,
+      fps: plan.fps,
+      onData,
+      audio: sound,
+      comment: options.comment,
+    });
     const track = sound && sink.addAudio ? soundFeed(audio, plan, sink) : null; // a GIF has no sound
     try {
       await eachFrame(exporter, plan, options, async (image, k) => {
         await track?.through(k + 1);
         await sink.add(image, k);
       });
+      if (options.onState) await options.onState(exporter.state());
       return await handOver(await sink.finish(), onData);
     } catch (error) {
       sink.cancel();
@@ -105,30 +120,41 @@ export async function recordFrames(stage, options) {
       await sink.add(image, 0);
       await options.onFrame(await sink.finish(), k);
     });
+    if (options.onState) await options.onState(exporter.state());
   } finally {
     exporter.dispose();
   }
 }
 
 /** A recording's size, rate and frames, checked against the caps. */
-function recording(stage, { fps = 30, duration = 2, start = 0, startFrame, spp = 1, ...options }) {
-  const first = startFrame ?? Math.round(start * fps);
+function recording(stage, { fps = 30, duration = 2, start, startFrame, spp = 1, state = null, ...options }) {
+  const first = startFrame ?? Math.round((start ?? 0) * fps);
+  const timeOf = start === undefined ? (k) => (first + k) / fps : (k) => start + k / fps;
   const size = sizeOf(stage, options);
   check(exportProblem({ fps }));
   const count = Math.round(fps * duration);
   check(exportProblem({ frames: count, spp, frame: first }), exportProblem({ frame: first + count - 1 }));
   const problem = exportSizeProblem(size.width, size.height);
   if (problem) throw new RangeError(`cannot export ${problem}`);
-  return { size, fps, start, first, count, spp };
+  return { size, fps, start: timeOf(0), timeOf, first, count, spp, state };
 }
 
 /**
  * Renders a recording's frames in order, each handed to `add(image, k)`: one exporter for all
  * of them, so that a program's buffers step once a frame after the first frame's simulation.
  */
-async function eachFrame(exporter, { size, fps, start, first, count, spp }, { signal, onProgress }, add) {
+async function eachFrame(exporter, { size, fps, timeOf, first, count, spp, state }, { signal, onProgress }, add) {
   for (let k = 0; k < count; k++) {
-    const frame = { ...size, spp, time: start + k / fps, frame: first + k, fps, step: k > 0, signal };
+    const frame = {
+      ...size,
+      spp,
+      time: timeOf(k),
+      frame: first + k,
+      fps,
+      step: k > 0,
+      signal,
+      state: k ? null : state,
+    };
     await add(await exporter.still(frame), k);
     onProgress?.(k + 1, count);
   }

@@ -129,6 +129,87 @@ export class BufferChain {
     }
   }
 
+  /**
+   * Every buffer's newest frame, as a state snapshot holds it: its size, faces (6 for a cube),
+   * texel type and RGBA texels (rows from the bottom, faces in WebGL's order).
+   * @returns {{ name: string, width: number, height: number, faces: number, type: 'float'|'half', data: Float32Array|Uint16Array }[]}
+   */
+  readState() {
+    return this.buffers.map((b) => {
+      const target = b.targets[b.done];
+      const layout = this.layoutOf(b);
+      const texels = layout.width * layout.height * 4;
+      const data =
+        layout.type === 'half' ? new Uint16Array(texels * layout.faces) : new Float32Array(texels * layout.faces);
+      for (let face = 0; face < layout.faces; face++) {
+        const part = data.subarray(face * texels, (face + 1) * texels);
+        this.renderer.readRenderTargetPixels(
+          target,
+          0,
+          0,
+          layout.width,
+          layout.height,
+          part,
+          b.cube ? face : undefined,
+        );
+      }
+      return { ...layout, data };
+    });
+  }
+
+  /** A buffer's size, faces and texel type as its targets hold them now. */
+  layoutOf(b) {
+    const side = b.cube;
+    const type = b.targets[0].texture.type === HalfFloatType ? 'half' : 'float';
+    return { name: b.name, width: side || this.width, height: side || this.height, faces: side ? 6 : 1, type };
+  }
+
+  /**
+   * Puts a snapshot (readState's) in as every buffer's newest frame, after the targets are
+   * sized and cleared: the next draw reads it as the previous frame. A layout that differs
+   * from this chain's is refused, naming the buffer.
+   */
+  writeState(buffers) {
+    if (buffers.length !== this.buffers.length)
+      throw new Error(`the state has ${buffers.length} buffers, the program ${this.buffers.length}`);
+    const gl = this.renderer.getContext();
+    this.buffers.forEach((b, i) => {
+      const want = this.layoutOf(b);
+      const got = buffers[i];
+      const same = ['name', 'width', 'height', 'faces', 'type'].every((key) => got[key] === want[key]);
+      if (!same)
+        throw new Error(`the state's ${got.name} is ${describe(got)}, the program's ${want.name} ${describe(want)}`);
+      this.upload(gl, b.targets[b.done], want, got.data);
+    });
+    this.renderer.setRenderTarget(null);
+  }
+
+  upload(gl, target, { width, height, faces, type }, data) {
+    const texture = this.renderer.properties.get(target.texture).__webglTexture;
+    const bind = faces === 6 ? gl.TEXTURE_CUBE_MAP : gl.TEXTURE_2D;
+    const texels = width * height * 4;
+    this.renderer.state.bindTexture(bind, texture);
+    gl.pixelStorei(gl.UNPACK_FLIP_Y_WEBGL, false);
+    gl.pixelStorei(gl.UNPACK_PREMULTIPLY_ALPHA_WEBGL, false);
+    gl.pixelStorei(gl.UNPACK_ALIGNMENT, 4);
+    const glType = type === 'half' ? gl.HALF_FLOAT : gl.FLOAT;
+    for (let face = 0; face < faces; face++) {
+      const where = faces === 6 ? gl.TEXTURE_CUBE_MAP_POSITIVE_X + face : gl.TEXTURE_2D;
+      gl.texSubImage2D(
+        where,
+        0,
+        0,
+        0,
+        width,
+        height,
+        gl.RGBA,
+        glType,
+        data.subarray(face * texels, (face + 1) * texels),
+      );
+    }
+    if (target.texture.generateMipmaps) gl.generateMipmap(bind);
+  }
+
   /** After a lost context: every pass linked anew; the next frame resizes, and so clears, the targets. */
   restore() {
     for (const b of this.buffers) b.pass.relink(this.renderer);
@@ -152,6 +233,8 @@ export class BufferChain {
     }
   }
 }
+
+const describe = ({ width, height, faces, type }) => `${width}×${height}${faces === 6 ? ' ×6 faces' : ''} ${type}`;
 
 /**
  * Each face's corner directions at pixel (0,0), (side,0), (side,side), (0,side) and the

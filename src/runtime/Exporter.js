@@ -76,10 +76,13 @@ export class Exporter {
    *   onProgress?: (done: number, total: number) => void }} options
    *   fps: the rate of a program's simulated buffer frames (a recording's; 60 when not given);
    *   step: this still is the frame after the last one this exporter drew, 1 / fps later (a
-   *   recording's next frame): a program's buffers draw one frame more, not frames 0..N again
+   *   recording's next frame): a program's buffers draw one frame more, not frames 0..N again;
+   *   state: a snapshot of a program's buffers (`state()`'s) that its frames are simulated from
    * @returns {Promise<ImageData>} rows from the top, as a canvas wants them
    */
-  async still({ width, height, spp = 1, time, frame, fps, step = false, tile = EXPORT_TILE, signal, onProgress }) {
+  async still(options) {
+    const { width, height, spp = 1, time, frame, fps, step = false, state = null } = options;
+    const { tile = EXPORT_TILE, signal, onProgress } = options;
     const problem = exportSizeProblem(width, height);
     if (problem) throw new RangeError(`cannot export ${problem}`);
     const capped = exportProblem({ spp, frame, fps });
@@ -87,6 +90,7 @@ export class Exporter {
     const gl = this.renderer.getContext();
     if (gl.isContextLost()) throw new Error('the WebGL context is lost');
     this.checkPrepasses(width, height);
+    if (state && !this.twins().some((p) => p.state)) throw new Error('the scene has no buffers to start from a state');
     const side = Math.max(16, Math.min(Number.isFinite(tile) ? Math.round(tile) : EXPORT_TILE, maxSide(gl)));
     this.link(spp);
     const image = new ImageData(width, height);
@@ -95,7 +99,7 @@ export class Exporter {
       for (let x = 0; x < width; x += side) tiles.push([x, y, Math.min(side, width - x), Math.min(side, height - y)]);
     const targets = this.makeTargets(side);
     const clock = { width, height, time, frame };
-    const prepass = { renderer: this.renderer, width, height, frozen: true, changed: true, fps, step };
+    const prepass = { renderer: this.renderer, width, height, frozen: true, changed: true, fps, step, state };
     try {
       for (const [i, [x, y, w, h]] of tiles.entries()) {
         checkAbort(signal);
@@ -165,10 +169,23 @@ export class Exporter {
    * (the page may have drawn its own frame into the part's targets in between).
    */
   drawPrepasses(frame) {
+    for (const prepass of this.twins()) prepass.draw(frame);
+  }
+
+  twins() {
     this.prepasses ??= this.stage.parts
       .filter((p) => p.prepass)
       .map((p) => p.twin() ?? { draw: (f) => p.draw(f), dispose() {} }); // shared targets: drawn again each tile
-    for (const prepass of this.prepasses) prepass.draw(frame);
+    return this.prepasses;
+  }
+
+  /** The state of the prepass parts that keep one (a program's buffers) after the last still, to start a later export from. */
+  state() {
+    const states = this.twins()
+      .filter((p) => p.state)
+      .map((p) => p.state());
+    if (states.length === 0) throw new Error('the scene has no buffers: it has no state to save');
+    return states[0];
   }
 
   /** One tile's pixels (rows from the bottom, RGBA bytes). */

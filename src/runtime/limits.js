@@ -50,6 +50,10 @@ export const MAX_SOUND_SECONDS = 180;
 /** Milliseconds a channel's file (an image, a cubemap's faces, a volume, a video's first frame) may take to load. */
 export const MAX_MEDIA_LOAD_MS = 10_000;
 
+/** A buffer-state file's (`raylab render --state`) JSON header, in bytes, and its buffers. */
+export const MAX_STATE_HEADER_BYTES = 64 * 1024;
+export const MAX_STATE_BUFFERS = 8;
+
 /** Frames of feedback buffers simulated for a frozen capture (`frame=N` runs 0..N). */
 export const MAX_SIMULATED_FRAMES = 10_000;
 

@@ -11,3 +11,23 @@ export { serveFolder, serveVite } from './serve.js';
 export { captureScene, closeHostPage, hostPage, openScene, readScene } from './scene.js';
 export { captureShadertoy, readShadertoy } from './shadertoy.js';
 export { findScenes, goldenFor, testScenes } from './suite.js';
+export {
+  DURATIONS_VERSION,
+  MAX_SHARDS,
+  parseShard,
+  readDurations,
+  shardNames,
+  splitByCount,
+  splitByDurations,
+  writeDurations,
+} from './shard.js';
+export {
+  defaultReportFile,
+  makeReport,
+  mergeReports,
+  readReports,
+  REPORT_VERSION,
+  ReportError,
+  rowPasses,
+  writeReport,
+} from './report.js';

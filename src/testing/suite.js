@@ -2,6 +2,7 @@ import fs from 'node:fs';
 import path from 'node:path';
 import { launch } from './browser.js';
 import { matchGolden } from './compare.js';
+import { rowPasses } from './report.js';
 import { captureScene, closeHostPage } from './scene.js';
 
 const SKIP = new Set(['node_modules', 'dist', 'goldens', '__output__']);
@@ -51,22 +52,31 @@ export function goldenFor(dir, scene, goldens = path.join(dir, 'goldens')) {
  * missing golden is written ('new') unless `ci`, where it fails; `update` rewrites all.
  * @param {{ update?: boolean, ci?: boolean, size?: number[], time?: number, frame?: number|null,
  *   browser?: 'chromium'|'firefox', threshold?: number, maxShare?: number, goldens?: string,
- *   packageTransforms?: boolean, onProgress?: (done: number, total: number, scene: string) => void }} [options]
+ *   packageTransforms?: boolean, onProgress?: (done: number, total: number, scene: string) => void,
+ *   select?: (names: string[]) => string[] }} [options]
  *   packageTransforms: false skips the `glslify.transform` modules package.json files name
  *   (code glslify runs); a golden or `__output__` image that is a link out of `dir` (or out
- *   of `goldens`) fails its scene instead of being followed
- * @returns {Promise<{ rows: { scene: string, status: string, share: number|null, ms: number, message: string }[], ok: boolean }>}
- *   share: of the pixels differing from the golden; null when the scene did not render
+ *   of `goldens`) fails its scene instead of being followed. select: given every scene's name
+ *   (sorted), the ones to test (a shard's); the others are left out of `rows`
+ * @returns {Promise<{ rows: { scene: string, status: string, share: number|null, ms: number, message: string }[],
+ *   ok: boolean, found: number }>}
+ *   share: of the pixels differing from the golden; null when the scene did not render.
+ *   found: the scenes under `dir`, selected or not; `ok` is false when there are none, and
+ *   true when there are some but none was selected
  */
 export async function testScenes(dir, options = {}) {
   const root = path.resolve(dir);
-  const scenes = findScenes(root);
+  const found = findScenes(root);
+  const named = found.map((scene) => ({ scene, name: path.relative(root, scene).split(path.sep).join('/') }));
+  const chosen = options.select && new Set(options.select(named.map((s) => s.name)));
+  const scenes = chosen ? named.filter((s) => chosen.has(s.name)) : named;
   const rows = [];
-  if (scenes.length === 0) return { rows, ok: false };
+  if (found.length === 0) return { rows, ok: false, found: 0 };
+  // A shard given none of the scenes has nothing to launch a browser for.
+  if (scenes.length === 0) return { rows, ok: true, found: found.length };
   const browser = await launch({ browser: options.browser ?? 'chromium' });
   try {
-    for (const [i, scene] of scenes.entries()) {
-      const name = path.relative(root, scene).split(path.sep).join('/');
+    for (const [i, { scene, name }] of scenes.entries()) {
       options.onProgress?.(i, scenes.length, name);
       rows.push({ scene: name, ...(await testOne(browser, root, scene, options)) });
     }
@@ -75,7 +85,7 @@ export async function testScenes(dir, options = {}) {
     await browser.close();
     await closeHostPage();
   }
-  return { rows, ok: rows.every((r) => ['pass', 'new', 'updated'].includes(r.status)) };
+  return { rows, ok: rows.every(rowPasses), found: found.length };
 }
 
 async function testOne(browser, root, scene, options) {

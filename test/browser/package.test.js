@@ -74,7 +74,8 @@ describe('the package', () => {
     expect(outside).toEqual([]);
     const pkg = JSON.parse(fs.readFileSync(path.join(ROOT, 'package.json'), 'utf8'));
     expect(pkg.private).toBeUndefined();
-    // three is inside the element module, which imports nothing: the dependencies are the Node tools'.
+    // three is inside the element module, which imports nothing: the dependencies are the Node tools'
+    // (mediabunny: `raylab render --join` remuxes video chunks in Node).
     const element = fs.readFileSync(path.join(pkgDir, 'dist/element/raylab-element.js'), 'utf8');
     // An import statement or a dynamic import() of a bare specifier, anywhere in the minified module.
     const bare = /(?:(?:^|[;}])\s*import\s*(?:[\w*{][^;]*?from\s*)?|\bimport\(\s*)["'](?![./])[^"']*/.exec(element);
@@ -86,6 +87,7 @@ describe('the package', () => {
         'glslify',
         'glslify-bundle',
         'glslify-deps',
+        'mediabunny',
         'pixelmatch',
         'pngjs',
         'puppeteer-core',

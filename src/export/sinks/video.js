@@ -43,9 +43,10 @@ async function firstEncodable(codecs, canEncode, options) {
 
 /**
  * WebM or MP4 through WebCodecs: the first of the sink's codecs that encodes at this size.
- * With `audio` ({ sampleRate, numberOfChannels }), a sound track too, fed by `addAudio`.
+ * With `audio` ({ sampleRate, numberOfChannels }), a sound track too, fed by `addAudio`;
+ * `comment`, a comment tag.
  */
-export async function open(sink, { width, height, fps, onData = null, audio = null }) {
+export async function open(sink, { width, height, fps, onData = null, audio = null, comment }) {
   const { format, codecs, mime } = sink;
   const codec = await firstEncodable(codecs, canEncodeVideo, { width, height });
   if (!codec)
@@ -55,6 +56,8 @@ export async function open(sink, { width, height, fps, onData = null, audio = nu
   const source = new VideoSampleSource({ codec, quality: QUALITY_VERY_HIGH, keyFrameInterval: KEY_FRAME_SECONDS });
   output.addVideoTrack(source, { frameRate: fps });
   const sound = audio ? await soundTrack(output, format, audio) : null;
+  // No creation time: a chunk's bytes follow from its frames alone.
+  output.setMetadataTags({ creationTime: null, ...(comment ? { comment } : {}) });
   await output.start();
   return {
     codec,
