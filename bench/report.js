@@ -12,6 +12,7 @@ import { plot } from './plot.js';
 import { checkResults } from './rows.js';
 import { pruneSection } from './section-prune.js';
 import { coneSection } from './section-cone.js';
+import { shardsSection } from './section-shards.js';
 import {
   baselines,
   costSection,
@@ -57,6 +58,7 @@ export function writeReport(results, dir, name = 'REPORT.md') {
   if (results.extra.element) out.push(...elementSection(results.extra.element));
   if (results.extra.handover) out.push(...handoverSection(results.extra.handover));
   if (results.extra.sound) out.push(...soundSection(results.extra.sound));
+  if (results.extra.shards) out.push(...shardsSection(results.extra.shards));
   fs.writeFileSync(path.join(dir, name), out.join('\n') + '\n');
 }
 

@@ -21,6 +21,7 @@ import { measureHandover } from './part-handover.js';
 import { measureSound } from './part-sound.js';
 import { measurePrune } from './part-prune.js';
 import { measureCone } from './part-cone.js';
+import { measureShards } from './part-shards.js';
 import { ALL_DEMOS, QUICK_DEMOS, sweepValues } from './plan.js';
 import { checkResults, writeReport } from './report.js';
 
@@ -102,6 +103,7 @@ try {
   if (part('element')) results.extra.element = await measureElement(bench);
   if (part('handover')) results.extra.handover = await measureHandover(bench);
   if (part('sound')) results.extra.sound = await measureSound(bench);
+  if (part('shards')) results.extra.shards = await measureShards(bench);
 } finally {
   await browser.close();
   await site.close();

@@ -84,10 +84,11 @@ function joinProblem(chunks, container) {
  * chunk's comment tag), each at the time of its frame in the whole (frame n at n / fps, as one
  * process stamps it), so that the joined file has the frames and timestamps of an unsharded
  * render. Every chunk starts with a key frame, as each is a stream of its own. The sound of
- * each chunk follows at its offset.
+ * each chunk follows at its offset; each chunk's encoder started afresh, so the track is not
+ * seamless at the joins (a glitch of up to ~80 ms of Opus each).
  * @param {string|string[]} from a folder of chunks, or the chunk files
  * @param {string} output a .webm or .mp4
- * @returns {Promise<{ frames: number[], fps: number, chunks: number }>}
+ * @returns {Promise<{ frames: number[], fps: number, chunks: number, sound: boolean }>} sound: the chunks had a track
  */
 export async function joinChunks(from, output) {
   const container = CONTAINERS[path.extname(output).toLowerCase()]?.();
@@ -130,7 +131,7 @@ async function writeJoined(chunks, container, output) {
     fs.rmSync(output, { force: true });
     throw error;
   }
-  return { frames, fps, chunks: chunks.length };
+  return { frames, fps, chunks: chunks.length, sound: Boolean(head.audio) };
 }
 
 /** A chunk's video packets, each stamped with its frame's time in the whole; the first carries the decoder config. */

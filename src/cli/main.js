@@ -50,10 +50,15 @@ async function runJoin(options) {
     frames: [first, end],
     fps,
     chunks,
+    sound,
   } = await joinChunks(options.join, options.output);
   console.log(
     `raylab render: joined ${chunks} chunks, frames ${first}:${end} at ${fps} fps, into ${printable(options.output)}`,
   );
+  if (sound && chunks > 1)
+    console.error(
+      `raylab render: warning: each chunk's sound was encoded alone, so the track glitches for up to ~80 ms at each of the ${chunks - 1} joins; for a seamless one, render the sound in one process`,
+    );
   return 0;
 }
 

@@ -1,4 +1,6 @@
+import crypto from 'node:crypto';
 import fs from 'node:fs';
+import http from 'node:http';
 import path from 'node:path';
 import { launch } from '../testing/browser.js';
 import { closeHostPage, openScene } from '../testing/scene.js';
@@ -57,7 +59,7 @@ async function open(browser, target, options) {
  * in chunks. A recording of a stage that a <raylab-scene> hosts goes through `el.record`, so
  * that a Shadertoy program's Sound tab is its track as there; `audio: false` records none.
  */
-async function exportInPage({ kind, options, chunkBytes, audio, stateBytes, saveState }) {
+async function exportInPage({ kind, options, chunkBytes, audio, state }) {
   const base64 = (bytes) =>
     new Promise((resolve, reject) => {
       const reader = new FileReader();
@@ -80,21 +82,18 @@ async function exportInPage({ kind, options, chunkBytes, audio, stateBytes, save
     window.raylab?.stage && window.raylab.exporter ? await window.raylab.exporter() : await scene.exporter();
   const stage = window.raylab?.stage ?? scene.stage;
   const settings = { ...options, onProgress: (done, total) => window.raylabRenderProgress?.(done, total) };
-  if (stateBytes) {
+  if (state.load) {
     if (!module.decodeState) throw new Error('this page cannot start from a state (its exporter predates states)');
-    const bytes = new Uint8Array(stateBytes);
-    for (let at = 0; at < stateBytes; at += chunkBytes) {
-      const part = Uint8Array.from(atob(await window.raylabRenderRead(at, chunkBytes)), (c) => c.charCodeAt(0));
-      bytes.set(part, at);
-    }
-    settings.state = module.decodeState(bytes);
+    const response = await fetch(state.load);
+    if (!response.ok) throw new Error(`the state file could not be read (${response.status})`);
+    settings.state = module.decodeState(new Uint8Array(await response.arrayBuffer()));
   }
-  if (saveState) {
+  if (state.save) {
     if (!module.encodeState) throw new Error('this page cannot save a state (its exporter predates states)');
-    settings.onState = async (state) => (
-      await writeBlob(module.encodeState(state), -1),
-      await window.raylabRenderClose(-1)
-    );
+    settings.onState = async (buffers) => {
+      const response = await fetch(state.save, { method: 'PUT', body: module.encodeState(buffers) });
+      if (!response.ok) throw new Error(`the state file could not be written (${response.status})`);
+    };
   }
   if (kind === 'sequence' && !module.recordFrames) {
     for (let k = 0; k < options.count; k++) {
@@ -136,6 +135,44 @@ export function shardOf([first, end], shard, kind = 'sequence') {
 
 /** A video's comment tag: its frames and rate, which `--join` orders and checks chunks by. */
 export const chunkComment = ([first, end], fps) => `raylab frames ${first}:${end} fps ${fps}`;
+
+/**
+ * Where the page reads a state file from (`load`) and writes one to (`save`): a loopback port
+ * of this process, at paths of random hex, answering any origin (the page may be any URL's)
+ * and Private Network Access's preflight. The bytes cross as they are, not as base64 through
+ * the DevTools protocol (~10 s a 100 MiB). A saved state is written once the page has sent it whole.
+ * @returns {Promise<{ load: string|null, save: string|null, close(): void }>}
+ */
+async function stateServer({ load, save }) {
+  if (!load && !save) return { load: null, save: null, close() {} };
+  const bytes = load ? fs.readFileSync(load) : null;
+  const route = () => `/${crypto.randomBytes(16).toString('hex')}`;
+  const routes = { load: load && route(), save: save && route() };
+  const headers = {
+    'Access-Control-Allow-Origin': '*',
+    'Access-Control-Allow-Methods': 'GET, PUT',
+    'Access-Control-Allow-Headers': 'Content-Type',
+    'Access-Control-Allow-Private-Network': 'true',
+  };
+  const server = http.createServer((request, response) => {
+    if (request.method === 'OPTIONS') return response.writeHead(204, headers).end();
+    if (request.method === 'GET' && request.url === routes.load) {
+      response.writeHead(200, { ...headers, 'Content-Type': 'application/octet-stream' });
+      return response.end(bytes);
+    }
+    if (request.method !== 'PUT' || request.url !== routes.save) return response.writeHead(404, headers).end();
+    const parts = [];
+    request.on('data', (part) => parts.push(part));
+    request.on('end', () => {
+      fs.mkdirSync(path.dirname(path.resolve(save)), { recursive: true });
+      fs.writeFileSync(save, Buffer.concat(parts));
+      response.writeHead(204, headers).end();
+    });
+  });
+  await new Promise((resolve) => server.listen(0, '127.0.0.1', resolve));
+  const url = (at) => at && `http://127.0.0.1:${server.address().port}${at}`;
+  return { load: url(routes.load), save: url(routes.save), close: () => server.close() };
+}
 
 /** The caps a render's options must keep to (limits.js exportProblem), checked before Chromium starts. */
 function renderProblem(kind, { spp, fps, frame }, [first, last]) {
@@ -218,12 +255,8 @@ export async function render(target, options) {
   const frameFile = (k) =>
     path.join(options.output, `frame-${String(first + k).padStart(5, '0')}${SINKS[sink.frame].extension}`);
   const fileOf = (k) =>
-    k === -1 && options.saveState
-      ? options.saveState
-      : sink.kind === 'sequence'
-        ? k >= 0 && k < last - first && frameFile(k)
-        : k === 0 && options.output;
-  const state = options.state ? fs.readFileSync(options.state) : null;
+    sink.kind === 'sequence' ? k >= 0 && k < last - first && frameFile(k) : k === 0 && options.output;
+  const states = await stateServer({ load: options.state, save: options.saveState });
   const files = fileWriter(fileOf, options.onChunk);
   const browser = await launch();
   try {
@@ -231,7 +264,6 @@ export async function render(target, options) {
     await page.exposeFunction('raylabRenderProgress', (done, total) => options.onProgress?.(done, total));
     await page.exposeFunction('raylabRenderWrite', (k, position, data) => files.write(k, position, data));
     await page.exposeFunction('raylabRenderClose', (k) => files.close(k));
-    await page.exposeFunction('raylabRenderRead', (at, length) => state.subarray(at, at + length).toString('base64'));
     const base = { width, height, spp: options.spp };
     const still = {
       ...base,
@@ -246,9 +278,9 @@ export async function render(target, options) {
       sequence: { ...recording, duration: (last - first) / options.fps, count: last - first },
     }[sink.kind];
     const audio = options.audio !== false;
-    const saveState = Boolean(options.saveState);
-    const stateBytes = state?.length ?? 0;
-    await page.evaluate(exportInPage, { kind: sink.kind, options: settings, chunkBytes, audio, stateBytes, saveState });
+    const state = { load: states.load, save: states.save };
+    await page.evaluate(exportInPage, { kind: sink.kind, options: settings, chunkBytes, audio, state });
+    if (options.saveState) files.written.push(options.saveState);
     return files.written;
   } catch (error) {
     // A video or a still cut short is no file; a sequence's frames finished so far are, the one cut short is not.
@@ -257,6 +289,7 @@ export async function render(target, options) {
     throw error;
   } finally {
     files.closeAll();
+    states.close();
     await browser.close();
     await closeHostPage();
   }

@@ -3,6 +3,7 @@ import fs from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
 import { afterAll, describe, expect, it } from 'vitest';
+import { videoPackets } from '../helpers/videoPackets.js';
 
 // The sharding recipes in docs/recipes, run as far as this machine goes: each recipe's own
 // render and join commands, read from the file, with the engine's index (Kubernetes'
@@ -42,22 +43,8 @@ const run = (cmd, env = {}, cwd = root) =>
     stdio: ['ignore', 'pipe', 'inherit'],
   }).toString();
 
-/** The frame times of a video, as ffprobe reads them. */
-const times = (file) =>
-  execFileSync('ffprobe', [
-    '-v',
-    'error',
-    '-select_streams',
-    'v',
-    '-show_entries',
-    'packet=pts_time',
-    '-of',
-    'csv=p=0',
-    file,
-  ])
-    .toString()
-    .trim()
-    .split('\n');
+/** The frame times of a video. */
+const times = (file) => videoPackets(file).map((p) => p.time);
 
 describe('the sharding recipes, run here', () => {
   const single = path.join(dir, 'single.webm');

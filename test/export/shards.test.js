@@ -5,6 +5,7 @@ import path from 'node:path';
 import { PNG } from 'pngjs';
 import { afterAll, describe, expect, it } from 'vitest';
 import { main } from '../../src/cli/main.js';
+import { videoPackets } from '../helpers/videoPackets.js';
 
 // `raylab render --shard i/N` as a user runs it (the command line), each shard into the same
 // folder or a chunk of its own, against one process rendering every frame: the files must be
@@ -124,23 +125,6 @@ describe('a shard can start from a saved state instead of simulating', () => {
   });
 });
 
-/** A video's frame timestamps and key frames, as ffprobe reads them. */
-const packets = (file) =>
-  execFileSync('ffprobe', [
-    '-v',
-    'error',
-    '-select_streams',
-    'v',
-    '-show_entries',
-    'packet=pts_time,flags',
-    '-of',
-    'csv',
-    file,
-  ])
-    .toString()
-    .trim()
-    .split('\n');
-
 /** Every frame of a video as RGB bytes, decoded by ffmpeg. */
 const decoded = (file) =>
   execFileSync('ffmpeg', ['-v', 'error', '-i', file, '-f', 'rawvideo', '-pix_fmt', 'rgb24', '-']);
@@ -172,11 +156,11 @@ describe('raylab render --join: chunks of shards, one video without encoding aga
         );
       const joined = path.join(dir, `joined.${format}`);
       expect(await main(['node', 'raylab', 'render', '--join', chunks, '-o', joined])).toBe(0);
-      const times = (file) => packets(file).map((line) => line.split(',')[1]);
+      const times = (file) => videoPackets(file).map((p) => p.time);
       expect(times(joined)).toEqual(times(one));
       expect(times(joined)).toHaveLength(12);
       // Each chunk starts at a key frame: frames 0, 4 and 8.
-      const keys = packets(joined).flatMap((line, n) => (line.split(',')[2].startsWith('K') ? [n] : []));
+      const keys = videoPackets(joined).flatMap((p, n) => (p.key ? [n] : []));
       expect(keys).toEqual(expect.arrayContaining([0, 4, 8]));
       const frames = truth(path.join(dir, 'feedback-one'));
       const [a, b] = [decoded(joined), decoded(one)];
