@@ -88,7 +88,8 @@ function expectSameRun({ unsharded, shards, merged }, code) {
 
 describe('raylab test --shard i/3, then --merge', () => {
   it('writes the goldens first', async () => {
-    const { code, printed } = await raylab(scenes);
+    // --update: under CI (set in .ci/run) a missing golden fails instead of being written.
+    const { code, printed } = await raylab(scenes, '--update');
     expect(code, printed).toBe(0);
     expect(fs.readdirSync(path.join(scenes, 'goldens')).sort()).toEqual([
       'a.png',
