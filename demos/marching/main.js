@@ -4,6 +4,7 @@ import fragmentShader from './scene.glsl';
 // both chunks read RAYMARCH_MAX_STEPS, so a define here would give them the same one.
 export default {
   name: 'marching',
+  draftFirst: true, // a first frame of its own takes over half a second on software GL (bench/REPORT.md, first frame)
   fragmentShader,
   uniforms: { showSteps: { value: 0 } },
   setup({ stage, panel, search }) {

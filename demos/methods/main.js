@@ -23,6 +23,7 @@ function measure(stage, list) {
 
 export default {
   name: 'methods',
+  draftFirst: true, // a first frame of its own takes over half a second on software GL (bench/REPORT.md, first frame)
   fragmentShader,
   uniforms: { method: { value: -1 } },
   defines: { PATH_MAX_BOUNCES: 4 },

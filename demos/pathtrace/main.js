@@ -50,6 +50,7 @@ export const pathQuality = {
 
 export default {
   name: 'pathtrace',
+  draftFirst: true, // a first frame of its own takes over half a second on software GL (bench/REPORT.md, first frame)
   fragmentShader,
   quality: pathQuality,
   accumulate: { samplesPerFrame: 1, exposure: 1.0 },

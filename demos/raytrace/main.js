@@ -1,3 +1,4 @@
 import fragmentShader from './scene.glsl';
 
-export default { name: 'raytrace', fragmentShader };
+// draftFirst: a first frame of its own takes over half a second on software GL (bench/REPORT.md, first frame).
+export default { name: 'raytrace', fragmentShader, draftFirst: true };

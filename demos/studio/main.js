@@ -5,6 +5,7 @@ import { pathQuality } from '../pathtrace/main.js';
 // the firefly clamp): the same integrator, so the same table.
 export default {
   name: 'studio',
+  draftFirst: true, // a first frame of its own takes over half a second on software GL (bench/REPORT.md, first frame)
   fragmentShader,
   quality: pathQuality,
   accumulate: { samplesPerFrame: 1, exposure: 1.0 },

@@ -50,7 +50,8 @@ export class Stage {
     this.refines = Boolean(options.refine); // a still scene gathers jittered samples when idle
     this.parts = this.ownParts(accumulate, options.denoise);
     this.parts.unshift(...(options.prepasses ?? []).map((spec) => new Prepass(this, spec))); // before the pass that reads them
-    if (options.draftFirst) this.parts.push(new FirstDraft(this));
+    // First: it draws nothing, and the loop over parts ends at one that draws the output (an accumulation).
+    if (options.draftFirst) this.parts.unshift(new FirstDraft(this));
     const onFrame = this.output.drawnByOwner ? null : () => this.needsFrame() && this.draw();
     this.scheduler = new Scheduler(canvas, { visible: this.output.startsVisible, onFrame });
     this.clock = this.scheduler.clock;
