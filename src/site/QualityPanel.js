@@ -15,8 +15,9 @@ export class QualityPanel {
    * @param {object|null} options.quality the demo's knob table, or null (then only resolution and readout)
    * @param {{ preset: string, values: object, view: string, live: boolean }} options.state
    * @param {(state: object) => void} options.rebuild recompiles for the state
+   * @param {(() => Promise<object[]>)|null} [options.measure] each preset's ms and error, measured here (presetTrade.js)
    */
-  constructor({ container, stage, quality, state, rebuild }) {
+  constructor({ container, stage, quality, state, rebuild, measure = null }) {
     this.stage = stage;
     this.gui = new GUI({ container, title: 'quality', width: 290 });
     this.readout = { timing: '…', samples: '…' };
@@ -26,7 +27,32 @@ export class QualityPanel {
     this.showSamples = () => (this.readout.samples = samplesText(stage, refinedPreset(quality, state)));
     this.offDraw = stage.onDraw(this.showSamples);
     if (quality) this.addKnobs(quality, state, rebuild);
+    if (measure) this.addTrade(quality, measure);
     this.addResolution();
+  }
+
+  /** A row per preset, filled on demand: its ms here and its error against reference. */
+  addTrade(quality, measure) {
+    const folder = this.gui.addFolder('presets, measured here').close();
+    const rows = Object.fromEntries(Object.keys(quality.presets).map((name) => [name, '…']));
+    const action = {
+      measure: async () => {
+        button.disable().name('measuring…');
+        try {
+          const measured = await measure();
+          for (const m of measured) rows[m.preset] = tradeText(m);
+        } catch (error) {
+          console.warn(`presets not measured: ${error.message}`);
+        } finally {
+          folder.controllersRecursive().forEach((c) => c.updateDisplay());
+          button.enable().name('measure');
+        }
+      },
+    };
+    const button = folder.add(action, 'measure').name('measure');
+    button.domElement.title =
+      'compiles, times and reads back each preset at this view; error: RMSE (linear RGB) against reference';
+    for (const name of Object.keys(rows)) folder.add(rows, name).name(name).disable();
   }
 
   /** Preset, one control per knob, debug view. */
@@ -122,6 +148,11 @@ export class QualityPanel {
     clearInterval(this.interval);
     this.gui.destroy();
   }
+}
+
+/** A measured preset as a row: its ms here and its RMSE against reference. */
+function tradeText({ ms, rmse }) {
+  return `${ms.toFixed(1)} ms · RMSE ${rmse.toExponential(1)}`;
 }
 
 /** Samples per pixel so far and the goal; for a refining scene drawn one preset up, that preset. */

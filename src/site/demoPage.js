@@ -4,6 +4,7 @@ import { Stage } from '../runtime/Stage.js';
 import { GLSL_UPDATE_EVENT } from '../glsl/core.js';
 import { NO_WEBGL2 } from '../runtime/renderer.js';
 import { QualityPanel } from './QualityPanel.js';
+import { measurePresets } from './presetTrade.js';
 import { ExportPanel } from './ExportPanel.js';
 import { readResolution } from '../scene/quality.js';
 import { DemoSource } from './demoSource.js';
@@ -48,6 +49,8 @@ export function runDemo(demo) {
     exporter: () => import('../export/index.js'),
     quality: source.state,
     setQuality: (settings) => source.setQuality(stage, settings),
+    // Each preset's ms and error against the reference preset, on this machine (the quality panel's table).
+    measurePresets: () => presetsMeasured(stage, source),
   });
   source.applyKnobs(stage);
   applyPageParams(stage, params, search);
@@ -108,9 +111,20 @@ function addPanels({ demo, stage, source, search, capture }) {
     holder.className = 'quality-panel';
     document.body.append(holder);
     const { quality, state } = source;
-    new QualityPanel({ container: holder, stage, quality, state, rebuild: () => source.rebuild(stage) });
+    const measure = canMeasurePresets(stage, quality) ? () => presetsMeasured(stage, source) : null;
+    new QualityPanel({ container: holder, stage, quality, state, rebuild: () => source.rebuild(stage), measure });
     new ExportPanel({ container: holder, stage, name: demo.name });
   }
+}
+
+/** A still or animated frame's presets against a `reference` one (not an accumulating scene's noise). */
+function canMeasurePresets(stage, quality) {
+  return Boolean(quality?.presets?.reference) && stage.sampling()?.kind !== 'accumulation';
+}
+
+function presetsMeasured(stage, source) {
+  const { quality, state } = source;
+  return measurePresets({ stage, quality, state, rebuild: () => source.rebuild(stage) });
 }
 
 /** The first frame drawn; with ?spp=N, the frame once N samples per pixel are in. */
