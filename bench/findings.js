@@ -126,6 +126,14 @@ function presetFindings(slug, rows, row) {
     lines.push(
       `  Balanced without soft shadow and AO (the primary march, the normal and the shading, which the presets' knobs barely move) takes ${ratio(floor, balanced).text} balanced's time, ${ratio(floor, draft).text} draft's.`,
     );
+  const before = rows.find((r) => r.kind === 'before');
+  if (before) {
+    const speed = ratio(before, balanced);
+    const claim = balanced.rmse <= before.rmse && speed.value >= 2;
+    lines.push(
+      `  Today's default against ${before.settings.before}'s (its shader at the same balanced preset, measured in this run): ${fmt(balanced.ms)} ms against ${fmt(before.ms)} ms, ${before.settings.before} over today ${speed.text}; RMSE ${exp(balanced.rmse)} against ${exp(before.rmse)}. The claim "the default at least 2× faster at equal or lower RMSE" ${verdict(claim)}.`,
+    );
+  }
   const proposal = rows.find((r) => r.id === 'proposal:balanced');
   if (proposal) {
     const speed = ratio(balanced, proposal);

@@ -5,14 +5,28 @@
 // Medians of lists the page returns are taken here in Node (src/runtime/stats.js): a
 // page.evaluate callback cannot import.
 import { median } from '../src/runtime/stats.js';
+import { shaderAt } from './baseline.js';
+import { imageError } from '../src/runtime/imageError.js';
 
 /** Recompiles the page with quality settings; throws on compile errors. */
 export async function configure(page, settings) {
-  const errors = await page.evaluate(
-    (s) => window.raylab.setQuality(s).map((e) => `${e.file}:${e.line} ${e.message}`),
-    settings,
-  );
+  const errors = await page.evaluate((s) => {
+    const { setQuality, stage } = window.raylab;
+    const errors = setQuality(s);
+    // An earlier commit's shader (loadBefore), at the same defines.
+    if (s.before) errors.push(...stage.setShader(window.raylabBefore[s.before], stage.pass.defines));
+    return errors.map((e) => `${e.file}:${e.line} ${e.message}`);
+  }, settings);
   if (errors.length) throw new Error(`compile failed for ${JSON.stringify(settings)}: ${errors.join('; ')}`);
+}
+
+/** Makes `commit`'s build of the page's shader `file` available to settings with `before: commit`. */
+export async function loadBefore(page, commit, file) {
+  await page.evaluate(
+    (commit, source) => ((window.raylabBefore ??= {})[commit] = source),
+    commit,
+    shaderAt(commit, file),
+  );
 }
 
 /** Median ms per frame by 1-pixel reads, and by timer queries where the context has them. */
@@ -54,25 +68,8 @@ export function stepStats(raw) {
   return { meanSteps: sum / n, maxSteps: max, outOfSteps: out / n, hitShare: hits / n, mask };
 }
 
-const toLinear = (c) => (c <= 0.04045 ? c / 12.92 : ((c + 0.055) / 1.055) ** 2.4);
-
-/** Error of an sRGB-encoded image against a reference: RMSE in linear RGB, share of pixels off by > 2/255. */
-export function imageError(image, reference) {
-  let sq = 0;
-  let off = 0;
-  const n = image.length / 4;
-  for (let i = 0; i < n; i++) {
-    let bad = false;
-    for (let c = 0; c < 3; c++) {
-      const a = Math.min(1, Math.max(0, image[i * 4 + c]));
-      const b = Math.min(1, Math.max(0, reference[i * 4 + c]));
-      sq += (toLinear(a) - toLinear(b)) ** 2;
-      if (Math.abs(Math.round(a * 255) - Math.round(b * 255)) > 2) bad = true;
-    }
-    if (bad) off++;
-  }
-  return { rmse: Math.sqrt(sq / (n * 3)), offShare: off / n };
-}
+// The error measure the quality panel shows too (its presets measured on the visitor's machine).
+export { imageError };
 
 /** Share of pixels whose hit masks differ. */
 export function maskDifference(a, b) {
@@ -119,6 +116,32 @@ export async function keepVariant(page, id) {
   }, id);
 }
 
+/** The id under which keepTwins keeps a setting's second compile. */
+export const twinId = (id) => `${id}#twin`;
+
+/**
+ * Keeps the shader just compiled with `settings` as variant `id` and, compiled once more
+ * with a define it does not read, as twinId(id): on SwiftShader one compile in several of
+ * the same program runs 1.1-1.6x slower than another for as long as it lives, which a
+ * single compile would pass off as a difference between settings. Time both, take fasterTwin.
+ */
+export async function keepTwins(page, id, settings) {
+  await keepVariant(page, id);
+  await configure(page, { ...settings, defines: { ...settings.defines, BENCH_TWIN: 1 } });
+  await keepVariant(page, twinId(id));
+}
+
+/**
+ * Variant `id`'s figures from timeRounds (with its twin's), round by round the faster of the
+ * two compiles; twinRatio: how far apart they ran (the median of round-by-round ratios).
+ */
+export function fasterTwin(times, id) {
+  const [a, b] = [times[id], times[twinId(id)]];
+  const min = (x, y) => x.map((v, i) => Math.min(v, y[i]));
+  const twinRatio = median(a.ms.map((v, i) => Math.max(v, b.ms[i]) / Math.min(v, b.ms[i])));
+  return { ms: min(a.ms, b.ms), gpuMs: a.gpuMs && b.gpuMs ? min(a.gpuMs, b.gpuMs) : null, twinRatio };
+}
+
 /** Frees every kept variant's program (the page's current shader stays). */
 export async function releaseVariants(page) {
   await page.evaluate(() => {
@@ -142,11 +165,21 @@ export async function releaseVariants(page) {
  *   one figure per round: the fastest of that round's draws (load only ever adds time)
  */
 export async function timeRounds(page, ids, { rounds, frames = 1 }) {
-  return page.evaluate(pageTimeRounds, ids, rounds, frames);
+  const out = Object.fromEntries(ids.map((id) => [id, { ms: [], gpuMs: null }]));
+  // A round a call: a whole run in one call outlasts the DevTools protocol's timeout.
+  for (let r = 0; r < rounds; r++) {
+    const round = await page.evaluate(pageTimeRound, ids, r, frames);
+    for (const id of ids) {
+      out[id].ms.push(...round[id].ms);
+      if (round[id].gpuMs) (out[id].gpuMs ??= []).push(...round[id].gpuMs);
+    }
+  }
+  return out;
 }
 
-// timeRounds' loop, run in the page (puppeteer sends its source, so it reads nothing outside).
-async function pageTimeRounds(ids, rounds, frames) {
+// One round of timeRounds, in the order rotated by r, run in the page (puppeteer sends its
+// source, so it reads nothing outside).
+async function pageTimeRound(ids, r, frames) {
   const stage = window.raylab.stage;
   const kept = window.__benchVariants;
   const renderer = stage.renderer;
@@ -161,40 +194,38 @@ async function pageTimeRounds(ids, rounds, frames) {
   const read = () => gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, pixel);
   // Drawn into the canvas's own buffer (RGBA8 like profile.timeFrames' target; nothing is
   // presented while the loop runs), which the stage redraws afterwards.
-  for (let r = 0; r < rounds; r++) {
-    const pending = [];
-    for (let k = 0; k < ids.length; k++) {
-      const id = ids[(k + r) % ids.length];
-      const variant = kept.get(id);
-      pass.mesh.material = variant.material;
-      for (const [name, value] of Object.entries(variant.values))
-        if (stage.uniforms[name]) stage.uniforms[name].value = value;
+  const pending = [];
+  for (let k = 0; k < ids.length; k++) {
+    const id = ids[(k + r) % ids.length];
+    const variant = kept.get(id);
+    pass.mesh.material = variant.material;
+    for (const [name, value] of Object.entries(variant.values))
+      if (stage.uniforms[name]) stage.uniforms[name].value = value;
+    pass.draw(renderer, null);
+    read();
+    const times = [];
+    for (let f = 0; f < frames; f++) {
+      const query = ext ? gl.createQuery() : null;
+      const start = performance.now();
+      if (query) gl.beginQuery(ext.TIME_ELAPSED_EXT, query);
       pass.draw(renderer, null);
+      if (query) gl.endQuery(ext.TIME_ELAPSED_EXT);
       read();
-      const times = [];
-      for (let f = 0; f < frames; f++) {
-        const query = ext ? gl.createQuery() : null;
-        const start = performance.now();
-        if (query) gl.beginQuery(ext.TIME_ELAPSED_EXT, query);
-        pass.draw(renderer, null);
-        if (query) gl.endQuery(ext.TIME_ELAPSED_EXT);
-        read();
-        times.push(performance.now() - start);
-        if (query) pending.push({ id, query, f });
-      }
-      out[id].ms.push(Math.min(...times));
+      times.push(performance.now() - start);
+      if (query) pending.push({ id, query, f });
     }
-    if (ext) {
-      const byId = {};
-      for (const { id, query } of pending) {
-        while (!gl.getQueryParameter(query, gl.QUERY_RESULT_AVAILABLE))
-          await new Promise((resolve) => setTimeout(resolve, 1));
-        (byId[id] ??= []).push(gl.getQueryParameter(query, gl.QUERY_RESULT) / 1e6);
-        gl.deleteQuery(query);
-      }
-      const disjoint = gl.getParameter(ext.GPU_DISJOINT_EXT);
-      for (const id of ids) out[id].gpuMs.push(disjoint ? null : Math.min(...byId[id]));
+    out[id].ms.push(Math.min(...times));
+  }
+  if (ext) {
+    const byId = {};
+    for (const { id, query } of pending) {
+      while (!gl.getQueryParameter(query, gl.QUERY_RESULT_AVAILABLE))
+        await new Promise((resolve) => setTimeout(resolve, 1));
+      (byId[id] ??= []).push(gl.getQueryParameter(query, gl.QUERY_RESULT) / 1e6);
+      gl.deleteQuery(query);
     }
+    const disjoint = gl.getParameter(ext.GPU_DISJOINT_EXT);
+    for (const id of ids) out[id].gpuMs.push(disjoint ? null : Math.min(...byId[id]));
   }
   pass.mesh.material = current;
   for (const [name, value] of Object.entries(savedValues)) if (stage.uniforms[name]) stage.uniforms[name].value = value;

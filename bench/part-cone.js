@@ -8,13 +8,15 @@
 // chunks do not start its rays.
 import {
   configure,
+  fasterTwin,
   imageError,
-  keepVariant,
+  keepTwins,
   readFloats,
   releaseVariants,
   stepStats,
   timePrepasses,
   timeRounds,
+  twinId,
 } from './measure.js';
 import { median, quantile } from '../src/runtime/stats.js';
 
@@ -55,15 +57,16 @@ async function measureOne(bench, slug) {
     const steps = stepStats(await readFloats(page));
     await settle(page, { values: setting.values, view: 'off' });
     const image = await readFloats(page);
-    await keepVariant(page, setting.key);
+    await keepTwins(page, setting.key, { values: setting.values, view: 'off' });
     rows.push({ key: setting.key, label: setting.label, meanSteps: steps.meanSteps, hitShare: steps.hitShare, image });
   }
   // Left compiled with the cone on, its pre-pass drawn: the kept `on` variant reads that target.
-  const times = await timeRounds(
+  const timed = await timeRounds(
     page,
-    SETTINGS.map((s) => s.key),
+    SETTINGS.flatMap((s) => [s.key, twinId(s.key)]),
     { rounds: bench.rounds, frames: bench.draws },
   );
+  const times = Object.fromEntries(SETTINGS.map((s) => [s.key, fasterTwin(timed, s.key)]));
   await releaseVariants(page);
   const pre = { times: await timePrepasses(page, bench.quick ? 3 : 9), ...(await page.evaluate(coneStats)) };
   const pixels = bench.size[0] * bench.size[1];

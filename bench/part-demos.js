@@ -3,7 +3,17 @@
 // of them alike; masks compared against plain sphere tracing for the over-relaxation rows.
 import { median, quantile } from '../src/runtime/stats.js';
 import { demoPath } from '../demos/demos.js';
-import { configure, keepVariant, maskDifference, measureSetting, releaseVariants, timeRounds } from './measure.js';
+import {
+  configure,
+  fasterTwin,
+  keepTwins,
+  loadBefore,
+  maskDifference,
+  measureSetting,
+  releaseVariants,
+  timeRounds,
+  twinId,
+} from './measure.js';
 import { demoPlan } from './plan.js';
 
 // One setting's round figures: median and quartiles over rounds (the rounds kept too, so
@@ -18,15 +28,17 @@ function summarize({ ms, gpuMs }) {
   };
 }
 
-// Compiles and reads back each setting once against the reference, keeping its program.
+// Compiles and reads back each setting once against the reference, keeping its program twice (keepTwins).
 async function compilePlan(bench, page, slug, plan) {
   const reference = await measureSetting(page, { preset: 'reference', live: false, defines: {} }, null);
   const rows = [];
   for (const { id, label, kind, settings } of plan) {
     const full = { defines: {}, live: false, ...settings };
     const { result, mask } = kind === 'cost' ? { result: {}, mask: null } : await measureSetting(page, full, reference);
-    if (kind === 'cost') await configure(page, { view: 'off', ...full });
-    await keepVariant(page, id);
+    // As drawn when kept: measureSetting leaves the display view compiled; a cost row keeps its own.
+    const shown = kind === 'cost' ? { view: 'off', ...full } : { ...full, view: 'off' };
+    if (kind === 'cost') await configure(page, shown);
+    await keepTwins(page, id, shown);
     rows.push({ id, label, kind, settings, ...result, mask });
     if (kind !== 'cost')
       bench.log(`${slug} ${label}: ${result.meanSteps.toFixed(1)} steps, rmse ${result.rmse.toExponential(2)}`);
@@ -39,12 +51,15 @@ async function timePlan(bench, page, slug, rows) {
   const started = Date.now();
   const times = await timeRounds(
     page,
-    rows.map((r) => r.id),
+    rows.flatMap((r) => [r.id, twinId(r.id)]),
     { rounds: bench.rounds, frames: bench.draws },
   );
   await releaseVariants(page);
   await configure(page, { preset: 'balanced', live: false, view: 'off', defines: {} });
-  for (const row of rows) Object.assign(row, summarize(times[row.id]));
+  for (const row of rows) {
+    const { twinRatio, ...figures } = fasterTwin(times, row.id);
+    Object.assign(row, summarize(figures), { twinRatio });
+  }
   const balanced = rows.find((r) => r.id === 'preset:balanced');
   bench.log(
     `${slug}: ${rows.length} settings timed in ${bench.rounds} interleaved rounds (${((Date.now() - started) / 1000).toFixed(0)} s); balanced ${balanced.ms.toFixed(1)} ms [${balanced.msQ1.toFixed(1)}–${balanced.msQ3.toFixed(1)}]`,
@@ -69,7 +84,10 @@ function masksVsPlain(rows) {
 /** Demo `slug`'s rows, masks left out: every setting's steps, error and round-by-round times. */
 export async function measureDemo(bench, slug, sweeps) {
   const page = await bench.open(demoPath(slug));
-  const rows = await compilePlan(bench, page, slug, demoPlan(slug, sweeps));
+  const plan = demoPlan(slug, sweeps);
+  for (const commit of new Set(plan.map((p) => p.settings.before).filter(Boolean)))
+    await loadBefore(page, commit, `demos/${slug}/scene.glsl`);
+  const rows = await compilePlan(bench, page, slug, plan);
   await timePlan(bench, page, slug, rows);
   masksVsPlain(rows);
   await page.close();

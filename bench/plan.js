@@ -68,6 +68,11 @@ export function sweepValues(quick) {
  * 0.98× the time; the screenshot goldens of the demos at balanced still pass with it. Not
  * the default: it is no faster to speak of, and more pixels are off by over 2/255.
  */
+// The commit whose default preset the marcher's speed-up is measured against: its shader (its
+// own chunks and demo folder, bench/baseline.js) compiled at the same balanced preset, whose
+// knobs have not changed since.
+export const BEFORE = '5253abe';
+
 export const PROPOSED_BALANCED = { eps: 0.00002, shadowmin: 0.04 };
 
 // Steps, hit epsilon (fixed and relative), over-relaxation and the shading's knobs, everything
@@ -180,6 +185,11 @@ export function demoPlan(slug, sweeps) {
     add(`baseline:${name}`, label, 'baseline', { preset: 'balanced', values, defines: NAIVE_SCENE });
   if (SWEEP_DEMOS.includes(slug)) {
     add('proposal:balanced', 'proposed balanced', 'proposal', { preset: 'balanced', values: PROPOSED_BALANCED });
+    add(`before:${BEFORE}`, `balanced as ${BEFORE} built it`, 'before', {
+      preset: 'balanced',
+      live: false,
+      before: BEFORE,
+    });
     addSweeps(add, slug, sweeps);
     addBounds(add, slug);
     addCosts(add);

@@ -18,6 +18,7 @@ const colour = {
   'sweep-ao': '#e377c2',
   'sweep-neps': '#aec7e8',
   proposal: '#000000',
+  before: '#7f7f7f',
   uniforms: '#ff7f0e',
   bounds: '#2ca02c',
 };
@@ -78,7 +79,7 @@ function points(pts, reference, { px, py }) {
     out.push(
       `<circle cx="${px(r.ms)}" cy="${py(r.rmse)}" r="${onFront ? 5 : 3.5}" fill="${colour[r.kind] ?? 'black'}" stroke="${onFront ? 'black' : 'none'}"/>`,
     );
-    if (r.kind === 'preset' || r.kind === 'baseline' || r.kind === 'proposal')
+    if (r.kind === 'preset' || r.kind === 'baseline' || r.kind === 'proposal' || r.kind === 'before')
       out.push(
         `<text x="${px(r.ms) + 9}" y="${py(r.rmse) + (r.kind === 'proposal' ? 16 : -6)}" stroke="white" stroke-width="3" paint-order="stroke"${r.id === DEFAULT_ID ? ' font-weight="bold"' : ''}>${r.label.split(' (')[0]}${r.id === DEFAULT_ID ? ' (default)' : ''}</text>`,
       );

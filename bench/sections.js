@@ -28,13 +28,24 @@ export function header(results) {
     '',
     `- Machine: ${m.cpu}, ${m.cores} cores, ${m.memoryGiB} GiB, ${m.platform}`,
     `- Browser: ${m.browser}; renderer: ${m.renderer}; timer query: ${m.timerQuery ? 'yes' : 'no'}`,
-    `- Frames: ${results.size.join('x')} pixels, t = 1, mouse 0.6,0.5. Timing: every setting of a demo is compiled once, then all are drawn interleaved, ${results.rounds} rounds in which each setting is drawn ${results.draws ?? 1} times after an untimed draw on switching programs (the order rotated each round), each draw followed by a 1-pixel read; a round's figure is its fastest draw (load only ever adds time); "ms" is the median over rounds with the interquartile range in brackets, "GPU ms" the median of timer queries on the same draws. Ratios of two settings are taken round by round (median and quartiles), so load drift during a run cancels`,
+    `- Frames: ${results.size.join('x')} pixels, t = 1, mouse 0.6,0.5. Timing: every setting of a demo is compiled twice (the second time with a define the shader does not read), then all are drawn interleaved, ${results.rounds} rounds in which each compile is drawn ${results.draws ?? 1} times after an untimed draw on switching programs (the order rotated each round), each draw followed by a 1-pixel read; a round's figure is its fastest draw of either compile (load only ever adds time, and ${twinText(results)}); "ms" is the median over rounds with the interquartile range in brackets, "GPU ms" the median of timer queries on the same draws. Ratios of two settings are taken round by round (median and quartiles), so load drift during a run cancels`,
     `- Error: against the demo's \`reference\` preset (${referenceText}); RMSE over linear RGB of the displayed colour; "off" is the share of pixels where a channel differs by more than 2/255`,
     `- Floor: an empty full-screen pass takes ${fmt(results.extra.empty.ms, 2)} ms (GPU ${fmt(results.extra.empty.gpuMs, 2)} ms)`,
     '',
     'On SwiftShader the GPU is the CPU, so absolute times are large and only ratios within this run mean anything.',
     '',
   ];
+}
+
+// How far a setting's two compiles ran apart: why the faster is taken.
+function twinText(results) {
+  const ratios = Object.values(results.demos)
+    .flat()
+    .map((r) => r.twinRatio)
+    .filter((r) => r !== undefined);
+  if (!ratios.length) return 'a compile is never slower than the code it runs';
+  const apart = ratios.filter((r) => r > 1.1);
+  return `on SwiftShader a compile of a program can run slower than another compile of the same program for as long as it lives: in this run ${apart.length} of ${ratios.length} settings' two compiles were more than 1.1× apart, at most ${fmt(Math.max(...ratios), 2)}×`;
 }
 
 /** The presets section, from the demos' quality presets. */
