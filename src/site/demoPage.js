@@ -32,8 +32,15 @@ export function runDemo(demo) {
   const source = new DemoSource(demo, search);
   let stage;
   try {
-    // ?refine=0: a still scene stays at one sample a pixel when idle.
-    stage = new Stage(canvas, { ...source.stageOptions(), refine: search.get('refine') !== '0', onErrors: showErrors });
+    // ?refine=0: a still scene stays at one sample a pixel when idle. A page asked for ?spp=N
+    // samples waits for them all: a draft first would only cost it a frame.
+    const options = source.stageOptions();
+    stage = new Stage(canvas, {
+      ...options,
+      draftFirst: options.draftFirst && params.spp === null,
+      refine: search.get('refine') !== '0',
+      onErrors: showErrors,
+    });
   } catch (error) {
     canvas.replaceWith(fallback());
     errors.push(errorWithoutPlace(`WebGL2 unavailable: ${error.message}`));
