@@ -18,10 +18,17 @@ const colour = {
   'sweep-ao': '#e377c2',
   'sweep-neps': '#aec7e8',
   proposal: '#000000',
-  before: '#7f7f7f',
+  before: '#393b79',
   uniforms: '#ff7f0e',
   bounds: '#2ca02c',
 };
+
+// A named point's label: the default says so; an earlier build, below its point, by its commit
+// (it sits at the default's error).
+function plotLabel(r) {
+  if (r.kind === 'before') return `balanced at ${r.settings.before}`;
+  return `${r.label.split(' (')[0]}${r.id === DEFAULT_ID ? ' (default)' : ''}`;
+}
 
 // Log scales fitted to the points, with a margin so that none sits on an axis.
 function scales(pts, moreMs = []) {
@@ -81,7 +88,7 @@ function points(pts, reference, { px, py }) {
     );
     if (r.kind === 'preset' || r.kind === 'baseline' || r.kind === 'proposal' || r.kind === 'before')
       out.push(
-        `<text x="${px(r.ms) + 9}" y="${py(r.rmse) + (r.kind === 'proposal' ? 16 : -6)}" stroke="white" stroke-width="3" paint-order="stroke"${r.id === DEFAULT_ID ? ' font-weight="bold"' : ''}>${r.label.split(' (')[0]}${r.id === DEFAULT_ID ? ' (default)' : ''}</text>`,
+        `<text x="${px(r.ms) + 9}" y="${py(r.rmse) + (r.kind === 'proposal' || r.kind === 'before' ? 16 : -6)}" stroke="white" stroke-width="3" paint-order="stroke"${r.id === DEFAULT_ID ? ' font-weight="bold"' : ''}>${plotLabel(r)}</text>`,
       );
   }
   // The reference's label last, over the points' labels.
