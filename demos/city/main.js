@@ -34,7 +34,7 @@ shapes.needsUpdate = true;
 export default {
   name: 'city',
   fragmentShader,
-  draftFirst: true, // a full frame takes over a second on software GL
+  draftFirst: 0.2, // a full frame takes over a second on software GL, and a draft at 0.35 of each side over half
   defines,
   quality: raymarchQuality,
   uniforms: { sceneShapes: { value: shapes } },

@@ -30,7 +30,7 @@ export function createStage(element, scene, renderer) {
     glslVersion: scene.glslVersion ?? null,
     accumulate: scene.accumulate ?? null,
     prepasses: scene.prepasses ?? [],
-    draftFirst: Boolean(scene.draftFirst) && !element.hasAttribute('spp'), // spp: it waits for them all
+    draftFirst: element.hasAttribute('spp') ? false : (scene.draftFirst ?? false), // spp: it waits for them all
     denoise: Boolean(scene.denoise),
     builtins: toy?.builtins ?? {},
     maxPixelRatio: parseDpr(element.getAttribute('dpr')),

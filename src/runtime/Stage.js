@@ -51,7 +51,8 @@ export class Stage {
     this.parts = this.ownParts(accumulate, options.denoise);
     this.parts.unshift(...(options.prepasses ?? []).map((spec) => new Prepass(this, spec))); // before the pass that reads them
     // First: it draws nothing, and the loop over parts ends at one that draws the output (an accumulation).
-    if (options.draftFirst) this.parts.unshift(new FirstDraft(this));
+    const draftScale = typeof options.draftFirst === 'number' ? options.draftFirst : undefined; // true: FirstDraft's
+    if (options.draftFirst) this.parts.unshift(new FirstDraft(this, draftScale));
     const onFrame = this.output.drawnByOwner ? null : () => this.needsFrame() && this.draw();
     this.scheduler = new Scheduler(canvas, { visible: this.output.startsVisible, onFrame });
     this.clock = this.scheduler.clock;

@@ -37,7 +37,7 @@ export function runDemo(demo) {
     const options = source.stageOptions();
     stage = new Stage(canvas, {
       ...options,
-      draftFirst: options.draftFirst && params.spp === null,
+      draftFirst: params.spp === null ? options.draftFirst : false,
       refine: search.get('refine') !== '0',
       onErrors: showErrors,
     });
