@@ -48,11 +48,15 @@ export const pathQuality = {
   default: 'balanced',
 };
 
-export default {
-  name: 'pathtrace',
-  draftFirst: true, // a first frame of its own takes over half a second on software GL (bench/REPORT.md, first frame)
-  fragmentShader,
-  quality: pathQuality,
-  accumulate: { samplesPerFrame: 1, exposure: 1.0 },
-  denoise: true, // scene.glsl writes the denoiser's guide under RAYLAB_GUIDE
-};
+/** What a demo module of this integrator holds but its name: the same knobs, accumulation and denoised preview. */
+export function pathTracedDemo(fragmentShader) {
+  return {
+    draftFirst: true, // a first frame of its own takes over half a second on software GL (bench/REPORT.md, first frame)
+    fragmentShader,
+    quality: pathQuality,
+    accumulate: { samplesPerFrame: 1, exposure: 1.0 },
+    denoise: true, // scene.glsl writes the denoiser's guide under RAYLAB_GUIDE
+  };
+}
+
+export default { name: 'pathtrace', ...pathTracedDemo(fragmentShader) };
