@@ -48,7 +48,13 @@ vec3 renderOnFloor(vec3 eye, vec3 rd, vec3 sun, float penumbra, float floorY, fl
     // Past the height where h >= top - y >= penumbra * t, nothing can shade the ray: stop there.
     float shadowEnd = min(shadowMax, (top - p.y) / (sun.y - penumbra));
 #if RAYMARCH_FLOOR_CLIP
-    n = id < 0.5 ? vec3(0.0, 1.0, 0.0) : calcNormal(p, RAYMARCH_NORMAL_EPSILON * hit.x);
+    // A loop of at most one trip, not a ?: or an if: software GL runs both sides of a branch
+    // (docs/speed-and-accuracy.md), and the floor, whose normal is known, is most of the frame.
+    n = vec3(0.0, 1.0, 0.0);
+    for (int shape = 0; shape < 1; shape++) {
+      if (id < 0.5) break;
+      n = calcNormal(p, RAYMARCH_NORMAL_EPSILON * hit.x);
+    }
     // Only the shapes shade, and only where the ray passes within the penumbra's reach of them.
     float shadow = softShadowInBox(p + n * 0.002, sun, 0.02, shadowEnd, penumbra, boxCentre, boxHalf);
 #else
