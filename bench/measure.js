@@ -6,7 +6,7 @@
 // page.evaluate callback cannot import.
 import { median } from '../src/runtime/stats.js';
 import { shaderAt } from './baseline.js';
-import { imageError } from '../src/runtime/imageError.js';
+import { imageError, resampleBilinear } from '../src/runtime/imageError.js';
 
 /** Recompiles the page with quality settings; throws on compile errors. */
 export async function configure(page, settings) {
@@ -43,7 +43,16 @@ export async function timeShader(page, frames) {
 
 /** The shader's output as floats (the display colour, or the raw debug view's numbers). */
 export async function readFloats(page) {
-  return page.evaluate(async () => Array.from((await window.raylab.profile()).readFloatPixels(window.raylab.stage)));
+  return (await readImage(page)).pixels;
+}
+
+/** readFloats with the size it was drawn at (a preset's render scale makes it smaller than the canvas). */
+export async function readImage(page) {
+  return page.evaluate(async () => {
+    const { stage } = window.raylab;
+    const pixels = Array.from((await window.raylab.profile()).readFloatPixels(stage));
+    return { pixels, size: [stage.canvas.width, stage.canvas.height] };
+  });
 }
 
 /** Mean and max steps and the share of pixels out of steps, from a raw view read-back. */
@@ -80,20 +89,27 @@ export function maskDifference(a, b) {
 
 /**
  * Steps (raw view) and the image of one setting, and its error against the reference
- * (`{ image, mask }`, or null for the reference itself); the page is left compiled with the
- * setting's display view.
+ * (`{ image, mask, size }`, or null for the reference itself); the page is left compiled with
+ * the setting's display view. A setting drawn at a render scale has its steps counted per pixel
+ * it draws, and its image and hit mask compared as the page shows them, upscaled to the
+ * reference's size (resampleBilinear).
  */
 export async function measureSetting(page, settings, reference) {
   await configure(page, { ...settings, view: 'raw' });
-  const steps = stepStats(await readFloats(page));
+  const raw = await readImage(page);
+  const steps = stepStats(raw.pixels);
   await configure(page, { ...settings, view: 'off' });
-  const image = await readFloats(page);
+  const { pixels, size } = await readImage(page);
+  const shown = (image) => (reference ? resampleBilinear(image, size, reference.size) : image);
+  const image = shown(pixels);
+  const mask = stepStats(shown(raw.pixels)).mask;
   const error = reference ? imageError(image, reference.image) : { rmse: 0, offShare: 0 };
-  const maskDiff = reference ? maskDifference(steps.mask, reference.mask) : 0;
+  const maskDiff = reference ? maskDifference(mask, reference.mask) : 0;
   return {
     result: { meanSteps: steps.meanSteps, maxSteps: steps.maxSteps, outOfSteps: steps.outOfSteps, ...error, maskDiff },
     image,
-    mask: steps.mask,
+    mask,
+    size: reference ? reference.size : size,
   };
 }
 
@@ -112,7 +128,8 @@ export async function keepVariant(page, id) {
     const dispose = material.dispose;
     material.dispose = () => {};
     const values = Object.fromEntries(Object.entries(stage.uniforms).map(([name, u]) => [name, u.value]));
-    kept.set(id, { material, values, dispose });
+    stage.resize(); // at the setting's render scale
+    kept.set(id, { material, values, dispose, size: [stage.canvas.width, stage.canvas.height] });
   }, id);
 }
 
@@ -201,6 +218,8 @@ async function pageTimeRound(ids, r, frames) {
     pass.mesh.material = variant.material;
     for (const [name, value] of Object.entries(variant.values))
       if (stage.uniforms[name]) stage.uniforms[name].value = value;
+    stage.output.fit(...variant.size); // its render scale's size (the untimed draw below pays for a resize)
+    stage.uniforms.resolution.value.set(...variant.size);
     pass.draw(renderer, null);
     read();
     const times = [];
@@ -229,6 +248,7 @@ async function pageTimeRound(ids, r, frames) {
   }
   pass.mesh.material = current;
   for (const [name, value] of Object.entries(savedValues)) if (stage.uniforms[name]) stage.uniforms[name].value = value;
+  stage.resize();
   stage.invalidate();
   return out;
 }

@@ -79,8 +79,8 @@ async function relaxRows(bench, page, reference) {
 /** `{ depthRange, depthRelax }`: the rows of both sweeps on the depth-range scene. */
 export async function measureDepth(bench) {
   const page = await bench.open('fixtures/depth-range/');
-  const { image, mask } = await measureSetting(page, { preset: 'reference' }, null);
-  const reference = { image, mask };
+  const { image, mask, size } = await measureSetting(page, { preset: 'reference' }, null);
+  const reference = { image, mask, size };
   const depthRange = await epsilonRows(bench, page, reference);
   const depthRelax = await relaxRows(bench, page, reference);
   await page.close();

@@ -5,7 +5,7 @@ import { raymarchQuality } from '../shaders/raymarch/quality.js';
 import { costBreakdown, exp, fmt, pareto, pct, ratio, rowById } from './rows.js';
 
 const presetText = (p) =>
-  `${p.steps} steps, hit ${p.eps}${p.releps ? ' × t' : ''}, ω ${p.omega}${p.autoomega ? ' (automatic, at most)' : ''}, normal epsilon ${p.neps} × t, ${p.shadow} shadow steps, ${p.ao} AO samples`;
+  `${(p.pixelscale ?? 1) !== 1 ? `drawn at ${p.pixelscale} of each side and upscaled, ` : ''}${p.steps} steps, hit ${p.eps}${p.releps ? ' × t' : ''}, ω ${p.omega}${p.autoomega ? ' (automatic, at most)' : ''}, normal epsilon ${p.neps} × t, ${p.shadow} shadow steps, ${p.ao} AO samples`;
 const referenceText = presetText(raymarchQuality.presets.reference);
 
 // The baselines' sources: the two texts whose marchers the bench measures raylab against.
@@ -29,7 +29,7 @@ export function header(results) {
     `- Machine: ${m.cpu}, ${m.cores} cores, ${m.memoryGiB} GiB, ${m.platform}`,
     `- Browser: ${m.browser}; renderer: ${m.renderer}; timer query: ${m.timerQuery ? 'yes' : 'no'}`,
     `- Frames: ${results.size.join('x')} pixels, t = 1, mouse 0.6,0.5. Timing: every setting of a demo is compiled twice (the second time with a define the shader does not read), then all are drawn interleaved, ${results.rounds} rounds in which each compile is drawn ${results.draws ?? 1} times after an untimed draw on switching programs (the order rotated each round), each draw followed by a 1-pixel read; a round's figure is its fastest draw of either compile (load only ever adds time, and ${twinText(results)}); "ms" is the median over rounds with the interquartile range in brackets, "GPU ms" the median of timer queries on the same draws. Ratios of two settings are taken round by round (median and quartiles), so load drift during a run cancels`,
-    `- Error: against the demo's \`reference\` preset (${referenceText}); RMSE over linear RGB of the displayed colour; "off" is the share of pixels where a channel differs by more than 2/255`,
+    `- Error: against the demo's \`reference\` preset (${referenceText}); RMSE over linear RGB of the displayed colour (a preset drawn at a render scale upscaled to the frame's size first, bilinearly, as the browser shows it; its steps counted per pixel drawn); "off" is the share of pixels where a channel differs by more than 2/255`,
     `- Floor: an empty full-screen pass takes ${fmt(results.extra.empty.ms, 2)} ms (GPU ${fmt(results.extra.empty.gpuMs, 2)} ms)`,
     '',
     'On SwiftShader the GPU is the CPU, so absolute times are large and only ratios within this run mean anything.',

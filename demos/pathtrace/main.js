@@ -12,7 +12,7 @@ export const pathQuality = {
       type: 'int',
       min: 1,
       max: 64,
-      accumulator: 'samplesPerFrame',
+      runtime: 'samplesPerFrame',
     },
     { name: 'bounces', label: 'bounce depth', define: 'PATH_MAX_BOUNCES', type: 'int', min: 1, max: 64 },
     { name: 'rr', label: 'bounces before Russian roulette', define: 'PATH_RR_START', type: 'int', min: 0, max: 64 },
@@ -27,7 +27,7 @@ export const pathQuality = {
       min: 0,
       max: 1,
     },
-    { name: 'denoise', label: 'denoised preview (fades out as samples grow)', type: 'bool', accumulator: 'denoise' },
+    { name: 'denoise', label: 'denoised preview (fades out as samples grow)', type: 'bool', runtime: 'denoise' },
     {
       name: 'clamp',
       label: 'firefly clamp (luminance; 0 off, biased)',

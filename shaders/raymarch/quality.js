@@ -68,16 +68,28 @@ export const raymarchQuality = {
       max: 0.5,
     },
     { name: 'ao', label: 'AO samples', define: 'RAYMARCH_AO_SAMPLES', type: 'int', min: 0, max: 32 },
+    // The fraction of each side the frame is drawn at, the browser upscaling it: no define, the
+    // runtime's (QualityScale). Error is measured on the upscaled image, as a visitor sees it.
+    {
+      name: 'pixelscale', // not `scale`: ?scale is the page's own render scale, which this one multiplies
+      label: "the preset's render scale (of each side)",
+      type: 'float',
+      min: 0.25,
+      max: 1,
+      runtime: 'renderScale',
+    },
     // Not in these presets: a demo that declares the cone pre-pass (conePrepass.js) adds it to
     // its own copy, on where it pays (bench/part-cone.js); elsewhere it would read nothing.
     { name: 'cone', label: 'start at the cone pre-pass', define: 'RAYMARCH_CONE_START', type: 'bool' },
   ],
   presets: {
-    // Cheap: few primary steps and a coarse hit, shadow samples at least 0.2 apart (16 of
-    // them reach past the shapes, where 16 at 0.005 stop short), two AO samples. Under it
-    // lies balanced without shadow and AO (the march, normal and shading: about half of
-    // balanced's time on primitives, bench/REPORT.md), which no preset of these knobs passes.
+    // Cheap: half of each side (pixelscale: a quarter of the pixels), few primary steps and a coarse hit,
+    // shadow samples at least 0.2 apart (16 of them reach past the shapes, where 16 at 0.005
+    // stop short), two AO samples. At full size no setting of the shader's knobs passes
+    // balanced without shadow and AO (the march, normal and shading: about half of balanced's
+    // time on primitives, bench/REPORT.md); fewer pixels do.
     draft: {
+      pixelscale: 0.5,
       steps: 32,
       eps: 0.004,
       releps: 1,
@@ -91,6 +103,7 @@ export const raymarchQuality = {
       ao: 2,
     },
     balanced: {
+      pixelscale: 1,
       steps: 96,
       eps: 0.00005,
       releps: 1,
@@ -104,6 +117,7 @@ export const raymarchQuality = {
       ao: 6,
     },
     high: {
+      pixelscale: 1,
       steps: 192,
       eps: 0.00002,
       releps: 1,
@@ -125,6 +139,7 @@ export const raymarchQuality = {
     // AO samples are not refined either: calcAO sums them unnormalized, so more of them darken
     // the image rather than converge.
     reference: {
+      pixelscale: 1,
       steps: 2048,
       eps: 0.000002,
       releps: 1,

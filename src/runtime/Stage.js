@@ -9,6 +9,7 @@ import { bufferSizeFor, pixelBudget } from './limits.js';
 import { CanvasOutput } from './outputs.js';
 import { Pass } from './Pass.js';
 import { Prepass } from './Prepass.js';
+import { QualityScale } from './QualityScale.js';
 import { Refiner } from './Refiner.js';
 import { quadGeometry } from './quad.js';
 import { Scheduler } from './Scheduler.js';
@@ -68,7 +69,7 @@ export class Stage {
     if (denoise) parts.push(new Denoiser(this)); // draws nothing: it filters what the accumulation shows
     if (accumulate) parts.push(new Accumulation(this, accumulate));
     if (this.refines) parts.push(new Refiner(this));
-    parts.push(this.adaptive);
+    parts.push(this.adaptive, new QualityScale());
     return parts;
   }
 
@@ -232,7 +233,8 @@ export class Stage {
    * Sampling settings, each part taking those that concern it: `target` (samples to gather,
    * null: the default), `samplesPerFrame` (a Monte Carlo scene's samples a frame, as its shader
    * draws them), `maxPerFrame` (a refining scene's most samples an idle frame), `denoise` (the
-   * scene's knob: denoised while live), `denoiseOverride` (true, false: whatever else holds; null).
+   * scene's knob: denoised while live), `denoiseOverride` (true, false: whatever else holds; null),
+   * `renderScale` (the scene's knob: the fraction of each side it is drawn at, QualityScale).
    */
   setSampling(options) {
     for (const part of this.parts) part.setSampling(options);

@@ -84,7 +84,7 @@ export function qualityDefines(quality, values, { live = false, view = 'off' } =
   const declarations = [];
   for (const knob of quality.knobs) {
     const value = values[knob.name];
-    if (value === undefined || !knob.define) continue; // a knob only the runtime reads (accumulator)
+    if (value === undefined || !knob.define) continue; // a knob only the runtime reads (`runtime`)
     if (live && knob.uniform) {
       defines[knob.define] = knob.uniform;
       declarations.push(`uniform ${knob.type === 'int' ? 'int' : 'float'} ${knob.uniform};`);
@@ -154,10 +154,10 @@ export function rebuildScene(stage, scene, state, extraDefines = {}) {
   return stage.setShader(inputs.fragmentShader, inputs.defines, inputs.refinedDefines);
 }
 
-/** Sets the stage's side of the knobs that have one (`accumulator: 'samplesPerFrame'` or `'denoise'`: see Stage.setSampling). */
+/** Sets the stage's side of the knobs that have one (`runtime: 'samplesPerFrame'`, `'denoise'` or `'renderScale'`: see Stage.setSampling). */
 export function applyStageKnobs(stage, quality, state) {
   for (const knob of quality?.knobs ?? []) {
     const value = state.values[knob.name];
-    if (knob.accumulator && value !== undefined) stage.setSampling({ [knob.accumulator]: value });
+    if (knob.runtime && value !== undefined) stage.setSampling({ [knob.runtime]: value });
   }
 }

@@ -1,6 +1,7 @@
 import { describe, expect, inject, it } from 'vitest';
 import { demoPath } from '../../demos/demos.js';
 import { capturePage } from '../../src/testing/capture.js';
+import { tentResample } from '../helpers/tentResample.js';
 import { useBrowser } from '../helpers/useBrowser.js';
 
 const siteUrl = inject('siteUrl');
@@ -23,12 +24,14 @@ function linearRmse(image, reference) {
   return Math.sqrt(sum / count);
 }
 
-// In the page: the display image of a preset, read back as floats.
+// In the page: the display image of a preset, read back as floats, and the size it was drawn at.
 async function imageAt(page, preset) {
   return page.evaluate(async (preset) => {
-    const errors = window.raylab.setQuality({ preset, view: 'off' });
+    const { stage, setQuality, profile } = window.raylab;
+    const errors = setQuality({ preset, view: 'off' });
     if (errors.length) throw new Error(errors[0].message);
-    return Array.from((await window.raylab.profile()).readFloatPixels(window.raylab.stage));
+    const pixels = Array.from((await profile()).readFloatPixels(stage));
+    return { pixels, size: [stage.canvas.width, stage.canvas.height] };
   }, preset);
 }
 
@@ -45,12 +48,21 @@ describe("the quality panel's presets, measured on the visitor's machine", () =>
     }));
     const reference = await imageAt(page, 'reference');
     const expected = {};
-    for (const { preset } of measured) expected[preset] = linearRmse(await imageAt(page, preset), reference);
+    const sizes = {};
+    for (const { preset } of measured) {
+      const { pixels, size } = await imageAt(page, preset);
+      // As the page shows it: a preset drawn at a render scale is upscaled to the frame's size.
+      expected[preset] = linearRmse(tentResample(pixels, size, reference.size), reference.pixels);
+      sizes[preset] = size;
+    }
     await page.close();
 
     expect(shot.problems).toEqual([]);
     expect(measured.map((m) => m.preset)).toEqual(['draft', 'balanced', 'high', 'reference']);
+    // draft is drawn at half of each side (its `scale` knob), the others at the frame's size.
+    expect(sizes).toEqual({ draft: [48, 27], balanced: [96, 54], high: [96, 54], reference: [96, 54] });
     for (const m of measured) {
+      expect([m.width, m.height], m.preset).toEqual(sizes[m.preset]);
       expect(m.ms, m.preset).toBeGreaterThan(0);
       expect(m.rmse, m.preset).toBeCloseTo(expected[m.preset], 12);
       expect(m.offShare, m.preset).toBeGreaterThanOrEqual(0);

@@ -31,11 +31,11 @@ describe('denoiseStrength', () => {
   });
 });
 
-describe('a knob with no define (accumulator: denoise)', () => {
+describe('a knob with no define (runtime: denoise)', () => {
   const quality = {
     knobs: [
-      { name: 'spf', define: 'PATH_SAMPLES', type: 'int', min: 1, max: 64, accumulator: 'samplesPerFrame' },
-      { name: 'denoise', type: 'bool', accumulator: 'denoise' },
+      { name: 'spf', define: 'PATH_SAMPLES', type: 'int', min: 1, max: 64, runtime: 'samplesPerFrame' },
+      { name: 'denoise', type: 'bool', runtime: 'denoise' },
     ],
   };
   const state = { values: { spf: 4, denoise: 1 } };
