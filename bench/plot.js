@@ -86,10 +86,13 @@ function points(pts, reference, { px, py }) {
     out.push(
       `<circle cx="${px(r.ms)}" cy="${py(r.rmse)}" r="${onFront ? 5 : 3.5}" fill="${colour[r.kind] ?? 'black'}" stroke="${onFront ? 'black' : 'none'}"/>`,
     );
-    if (r.kind === 'preset' || r.kind === 'baseline' || r.kind === 'proposal' || r.kind === 'before')
+    if (r.kind === 'preset' || r.kind === 'baseline' || r.kind === 'proposal' || r.kind === 'before') {
+      // Near the plot's right edge a label goes left of its point, clear of the legend.
+      const left = px(r.ms) > W - m.r - 70;
       out.push(
-        `<text x="${px(r.ms) + 9}" y="${py(r.rmse) + (r.kind === 'proposal' || r.kind === 'before' ? 16 : -6)}" stroke="white" stroke-width="3" paint-order="stroke"${r.id === DEFAULT_ID ? ' font-weight="bold"' : ''}>${plotLabel(r)}</text>`,
+        `<text x="${px(r.ms) + (left ? -9 : 9)}" y="${py(r.rmse) + (r.kind === 'proposal' || r.kind === 'before' ? 16 : -6)}"${left ? ' text-anchor="end"' : ''} stroke="white" stroke-width="3" paint-order="stroke"${r.id === DEFAULT_ID ? ' font-weight="bold"' : ''}>${plotLabel(r)}</text>`,
       );
+    }
   }
   // The reference's label last, over the points' labels.
   if (reference)
