@@ -280,6 +280,10 @@ export declare class RaylabScene extends HTMLElement {
   get dpr(): number;
   set dpr(value: number | null | undefined);
 
+  /** The `draft` attribute: '' or 'on' (a first frame at 0.35 of each side), 'off', or a scale 0.1..1; null when absent. */
+  get draft(): string | null;
+  set draft(value: string | null | undefined);
+
   /** The Shadertoy program: the export object set here, else the `shadertoy` attribute (a URL). */
   get shadertoy(): ShadertoyExport | string | null;
   /** An export object or its JSON text; a string that is not JSON sets the `shadertoy` attribute (a URL). */

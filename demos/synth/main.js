@@ -2,4 +2,5 @@
 import shadertoy from './shader.json';
 import json from './shader.json?url';
 
-export default { name: 'synth', shadertoy, json };
+// draftFirst: its Image pass takes about half a second a frame on software GL (bench/REPORT.md, first frame).
+export default { name: 'synth', shadertoy, json, draftFirst: true };

@@ -37,6 +37,7 @@ export class RaylabScene extends Base {
     'mouse',
     'spp',
     'dpr',
+    'draft',
     'refine',
     'denoise',
   ];
@@ -405,6 +406,6 @@ function soundFile(event) {
 
 // Properties mirror the attributes (`el.demo = 'csg'`, `el.time = 1.5`, `el.mouse = [0.5, 0.5]`).
 mirrorAttributes(RaylabScene.prototype, {
-  text: ['demo', 'src', 'mode', 'quality', 'mouse', 'refine'],
+  text: ['demo', 'src', 'mode', 'quality', 'mouse', 'refine', 'draft'],
   numbers: ['time', 'frame', 'spp', 'dpr'],
 });

@@ -35,6 +35,23 @@ export function parseDenoise(raw) {
   return raw === null ? null : CAPTURE_PARSERS.denoise(raw, () => {});
 }
 
+/**
+ * `draft`: the first frame of a live page drawn as a draft, at this fraction of each side
+ * (0.1..1), the full frame at the next display frame. Present with no value (or "on"): the
+ * runtime's scale; "off": none, even where the demo asks for one. @returns {number|boolean|null}
+ *   null when absent (the scene's own choice holds)
+ */
+export function parseDraft(raw) {
+  if (raw === null) return null;
+  const word = raw.trim().toLowerCase();
+  if (word === '' || word === 'on' || word === 'true') return true;
+  if (word === 'off' || word === 'false') return false;
+  const value = parseDecimal(raw);
+  if (Number.isFinite(value) && value >= 0.1 && value <= 1) return value;
+  warn(`ignoring draft="${raw}" (want on, off or a scale from 0.1 to 1)`);
+  return null;
+}
+
 /** `quality`: a preset name of the scene's knob table; else its default. */
 export function parseQuality(raw, quality) {
   if (raw === null) return quality.default;

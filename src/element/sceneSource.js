@@ -32,7 +32,8 @@ export async function resolveScene(element) {
   const modeAttr = parseMode(element.getAttribute('mode'));
   if (element.hasAttribute('demo')) {
     const demo = await loadDemo(element.getAttribute('demo'));
-    if (demo.shadertoy) return programScene(element, parseShadertoyJson(demo.shadertoy));
+    if (demo.shadertoy)
+      return { ...(await programScene(element, parseShadertoyJson(demo.shadertoy))), draftFirst: demo.draftFirst };
     return { ...demo, uniforms: cloneUniforms(demo.uniforms), shadertoy: false };
   }
   let source;

@@ -2,7 +2,7 @@ import { Stage } from '../runtime/Stage.js';
 import { SharedOutput } from '../runtime/outputs.js';
 import { applyStageKnobs, sceneInputs } from '../scene/quality.js';
 import { raymarchQuality } from '../../shaders/raymarch/quality.js';
-import { parseDpr, parseQuality } from './attributes.js';
+import { parseDpr, parseDraft, parseQuality } from './attributes.js';
 import { shadertoyInputs } from './shadertoy.js';
 import { attachBuffers } from './shadertoyProgram.js';
 
@@ -30,7 +30,7 @@ export function createStage(element, scene, renderer) {
     glslVersion: scene.glslVersion ?? null,
     accumulate: scene.accumulate ?? null,
     prepasses: scene.prepasses ?? [],
-    draftFirst: element.hasAttribute('spp') ? false : (scene.draftFirst ?? false), // spp: it waits for them all
+    draftFirst: draftFirst(element, scene),
     denoise: Boolean(scene.denoise),
     builtins: toy?.builtins ?? {},
     maxPixelRatio: parseDpr(element.getAttribute('dpr')),
@@ -41,6 +41,21 @@ export function createStage(element, scene, renderer) {
   if (table) applyStageKnobs(stage, table, state);
   if (scene.program) attachProgram(element, stage, scene);
   return stage;
+}
+
+/**
+ * Whether the first frame is a draft (and at what scale): the `draft` attribute, else the
+ * demo's `draftFirst`. Never under `spp` (it waits for them all), nor for a program with
+ * buffers, whose frame 0 at a draft's size would be the state every later frame builds on.
+ */
+function draftFirst(element, scene) {
+  const asked = parseDraft(element.getAttribute('draft')) ?? scene.draftFirst ?? false;
+  if (!asked || element.hasAttribute('spp')) return false;
+  if (scene.program?.passes.some((p) => p.type !== 'image' && p.type !== 'sound')) {
+    if (element.hasAttribute('draft')) console.warn('raylab-scene: no draft first for a program with buffers');
+    return false;
+  }
+  return asked;
 }
 
 /** A Shadertoy program's buffers drawn before the Image pass (a part of the stage), its keyboard on the element. */

@@ -8,7 +8,8 @@ import { ExportPanel } from './ExportPanel.js';
  * hosts one <raylab-scene> that runs it, as a visitor's page would, and honours the capture
  * contract by handing ?t, ?frame and ?mouse to the element's attributes (?frame=N runs the
  * buffers' frames 0..N). window.raylab = { ready, errors, stage } as on every demo page.
- * @param {{ name: string, shadertoy: object, json?: string }} demo  json: the export's URL, linked from the panel
+ * @param {{ name: string, shadertoy: object, json?: string, draftFirst?: boolean|number }} demo  json: the export's
+ *   URL, linked from the panel; draftFirst: as a scene's (the element's `draft` attribute)
  */
 export function runShadertoyDemo(demo) {
   const params = parseCaptureParams(location.search);
@@ -22,6 +23,7 @@ export function runShadertoyDemo(demo) {
   if (params.t !== null) scene.setAttribute('time', String(params.t));
   if (params.frame !== null) scene.setAttribute('frame', String(params.frame));
   if (params.mouse) scene.setAttribute('mouse', params.mouse.join(','));
+  if (demo.draftFirst) scene.setAttribute('draft', demo.draftFirst === true ? '' : String(demo.draftFirst));
   scene.shadertoy = demo.shadertoy;
   document.body.append(scene); // first: the element is positioned, and the panel must paint above it
   if (!capture) document.body.append(infoPanel(info, demo.json && jsonLink(demo.json)));

@@ -12,8 +12,8 @@ async function firstFrames(slug, count) {
   await page.setViewport({ width: 320, height: 200, deviceScaleFactor: 1 });
   await page.goto(`${siteUrl}${demoPath(slug)}`, { waitUntil: 'load' });
   const frames = await page.evaluate(async (count) => {
-    const { stage } = window.raylab;
     const first = await window.raylab.ready;
+    const { stage } = window.raylab; // a Shadertoy program's page has it once ready
     const next = [];
     for (let i = 0; i < count; i++) next.push(await stage.nextFrame());
     return { first, next, canvas: [stage.canvas.clientWidth, stage.canvas.clientHeight] };
@@ -30,6 +30,7 @@ describe('a demo that asks for a draft first (draftFirst)', () => {
     ['pathtrace', DRAFT_SCALE, 3],
     ['walker', DRAFT_SCALE, 2],
     ['city', 0.2, 1],
+    ['synth', DRAFT_SCALE, 1], // a Shadertoy program's page: its element's `draft` attribute
   ]) {
     it(`${slug}: the first frame is a draft at ${scale} of each side, the frames after it are whole`, async () => {
       const { first, next, canvas } = await firstFrames(slug, count);
@@ -38,4 +39,58 @@ describe('a demo that asks for a draft first (draftFirst)', () => {
       if (slug === 'pathtrace') expect(next.at(-1).samples).toBeGreaterThan(next[0].samples);
     });
   }
+});
+
+// <raylab-scene> on the fixture page: the `draft` attribute, live (no time or spp attribute).
+async function elementFirstFrames(html) {
+  const page = await browser().newPage();
+  const warnings = [];
+  page.on('console', (m) => m.type() === 'warn' && warnings.push(m.text()));
+  await page.goto(`${siteUrl}fixtures/element/`, { waitUntil: 'load' });
+  await page.waitForFunction(() => window.raylabElement);
+  const frames = await page.evaluate(async (html) => {
+    const holder = document.createElement('div');
+    holder.innerHTML = html;
+    document.body.append(holder);
+    const scene = holder.querySelector('raylab-scene');
+    const first = await scene.ready;
+    const next = await scene.stage.nextFrame();
+    return {
+      first: [first.width, first.height],
+      next: [next.width, next.height],
+      css: [scene.clientWidth, scene.clientHeight],
+    };
+  }, html);
+  await page.close();
+  return { ...frames, warnings };
+}
+
+const IMAGE = 'void mainImage(out vec4 c, in vec2 p) { c = vec4(p / iResolution.xy, 0.5, 1.0); }';
+const BUFFER = (name) =>
+  `<script type="x-shader/x-fragment" data-pass="${name}"${name === 'image' ? ' data-channel0="buffer-a"' : ''}>` +
+  `void mainImage(out vec4 c, in vec2 p) { c = ${name === 'image' ? 'texelFetch(iChannel0, ivec2(p), 0)' : 'vec4(0.5)'}; }</script>`;
+
+describe("the element's draft attribute", () => {
+  it('draws the first frame at the scale it gives, then in full', async () => {
+    const { first, next, css } = await elementFirstFrames(
+      `<raylab-scene draft="0.5" style="width: 160px; height: 90px"><script type="x-shader/x-fragment">${IMAGE}</script></raylab-scene>`,
+    );
+    expect(first).toEqual([css[0] / 2, css[1] / 2]);
+    expect(next).toEqual(css);
+  });
+
+  it('"off" turns off a demo\'s own draft', async () => {
+    const { first, css } = await elementFirstFrames(
+      '<raylab-scene demo="walker" draft="off" style="width: 160px; height: 90px"></raylab-scene>',
+    );
+    expect(first).toEqual(css);
+  });
+
+  it('gives no draft to a program with buffers, whose frame 0 the later frames build on, and says so', async () => {
+    const { first, css, warnings } = await elementFirstFrames(
+      `<raylab-scene draft style="width: 160px; height: 90px">${BUFFER('buffer-a')}${BUFFER('image')}</raylab-scene>`,
+    );
+    expect(first).toEqual(css);
+    expect(warnings.join('\n')).toMatch(/no draft first for a program with buffers/);
+  });
 });
