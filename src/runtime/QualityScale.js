@@ -8,12 +8,21 @@ import { StagePart } from './StagePart.js';
 export class QualityScale extends StagePart {
   value = 1;
 
+  constructor(stage) {
+    super();
+    this.stage = stage;
+  }
+
   get scale() {
     return this.value;
   }
 
   /** `renderScale`: 0.1..1 of each side (a knob with `runtime: 'renderScale'`). */
   setSampling({ renderScale }) {
-    if (renderScale !== undefined) this.value = Math.min(1, Math.max(0.1, Number(renderScale) || 1));
+    if (renderScale === undefined) return;
+    const value = Math.min(1, Math.max(0.1, Number(renderScale) || 1));
+    if (value === this.value) return;
+    this.value = value;
+    this.stage.invalidate(); // a frame at the new size
   }
 }

@@ -69,7 +69,7 @@ export class Stage {
     if (denoise) parts.push(new Denoiser(this)); // draws nothing: it filters what the accumulation shows
     if (accumulate) parts.push(new Accumulation(this, accumulate));
     if (this.refines) parts.push(new Refiner(this));
-    parts.push(this.adaptive, new QualityScale());
+    parts.push(this.adaptive, new QualityScale(this));
     return parts;
   }
 

@@ -98,6 +98,8 @@ export class QualityPanel {
     const step = knob.type === 'int' ? 1 : (knob.max - knob.min) / 1000;
     const max = knob.uniform ? knob.max : Math.min(knob.max, Math.max(64, state.values[knob.name] * 4));
     const controller = knobs.add(state.values, knob.name, knob.min, max, step).name(knob.label ?? knob.name);
+    // A knob only the runtime reads (the preset's render scale) moves without a recompile.
+    if (!knob.define) return void controller.onChange(() => applyStageKnobs(this.stage, { knobs: [knob] }, state));
     if (!knob.uniform) return void controller.onFinishChange(() => rebuild(state));
     controller.onChange((value) => {
       if (!state.live) {

@@ -70,6 +70,25 @@ describe('quality presets, knobs and views', () => {
     expect(Buffer.from(pixels).length).toBeGreaterThan(1000);
   });
 
+  it("draft is drawn at half of each side, times the page's ?scale; the knob moves it without a recompile", async () => {
+    const shot = await capturePage(browser(), csg('quality=draft&scale=0.5'), { keepOpen: true });
+    const sizes = await shot.page.evaluate(async () => {
+      const { stage } = window.raylab;
+      const drawn = await window.raylab.ready;
+      const program = stage.pass.mesh.material;
+      stage.setSampling({ renderScale: 1 }); // as the panel's row does
+      const next = await stage.nextFrame();
+      return {
+        draft: [drawn.width, drawn.height],
+        full: [next.width, next.height],
+        same: stage.pass.mesh.material === program,
+      };
+    });
+    await shot.page.close();
+    expect(shot.problems).toEqual([]);
+    expect(sizes).toEqual({ draft: [40, 23], full: [80, 45], same: true });
+  });
+
   it('stats(), the render scale, and the panel only outside captures', async () => {
     const shot = await capturePage(browser(), csg('scale=0.5'), { keepOpen: true });
     // A timer query's answer comes a little after its frame.
