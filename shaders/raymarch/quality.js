@@ -72,7 +72,7 @@ export const raymarchQuality = {
     // runtime's (QualityScale). Error is measured on the upscaled image, as a visitor sees it.
     {
       name: 'pixelscale', // not `scale`: ?scale is the page's own render scale, which this one multiplies
-      label: 'render scale (of each side)',
+      label: 'pixel scale (of each side)',
       type: 'float',
       min: 0.25,
       max: 1,
