@@ -127,7 +127,12 @@ export async function keepVariant(page, id) {
     if (kept.get(id)?.material === material) return;
     const dispose = material.dispose;
     material.dispose = () => {};
-    const values = Object.fromEntries(Object.entries(stage.uniforms).map(([name, u]) => [name, u.value]));
+    // Not the samplers: a pre-pass's target is remade when its size changes (drawPrepasses), and the uniform follows it.
+    const values = Object.fromEntries(
+      Object.entries(stage.uniforms)
+        .filter(([, u]) => !u.value?.isTexture)
+        .map(([name, u]) => [name, u.value]),
+    );
     stage.resize(); // at the setting's render scale
     kept.set(id, { material, values, dispose, size: [stage.canvas.width, stage.canvas.height] });
   }, id);
@@ -209,6 +214,8 @@ async function pageTimeRound(ids, r, frames) {
   const out = Object.fromEntries(ids.map((id) => [id, { ms: [], gpuMs: ext ? [] : null }]));
   const pixel = new Uint8Array(4);
   const read = () => gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, pixel);
+  const profile = await window.raylab.profile();
+  let prepassSize = null;
   // Drawn into the canvas's own buffer (RGBA8 like profile.timeFrames' target; nothing is
   // presented while the loop runs), which the stage redraws afterwards.
   const pending = [];
@@ -220,6 +227,9 @@ async function pageTimeRound(ids, r, frames) {
       if (stage.uniforms[name]) stage.uniforms[name].value = value;
     stage.output.fit(...variant.size); // its render scale's size (the untimed draw below pays for a resize)
     stage.uniforms.resolution.value.set(...variant.size);
+    // The scene's pre-passes (the cone pass) at that size, untimed: the pass reads them per block of pixels.
+    if (String(prepassSize) !== String(variant.size)) profile.drawPrepasses(stage, ...variant.size);
+    prepassSize = variant.size;
     pass.draw(renderer, null);
     read();
     const times = [];

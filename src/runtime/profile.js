@@ -6,6 +6,7 @@
 import { FloatType, WebGLRenderTarget } from 'three';
 import { Accumulation } from './Accumulation.js';
 import { Denoiser } from './Denoiser.js';
+import { Prepass } from './Prepass.js';
 import { denoiseStrength } from './limits.js';
 import { median } from './stats.js';
 
@@ -15,11 +16,26 @@ const sumsOf = (stage) => stage.parts.find((p) => p instanceof Accumulation)?.ac
 /** The stage's denoiser, or null. */
 const denoiserOf = (stage) => stage.parts.find((p) => p instanceof Denoiser) ?? null;
 
-/** A target at the canvas's size, in the accumulation's type for an accumulating scene (it writes sums). */
+/**
+ * A target at the canvas's size, in the accumulation's type for an accumulating scene (it writes sums),
+ * with the scene's pre-passes drawn at that size first: a size changed since the last frame (a preset's
+ * render scale) would leave them at the old one.
+ */
 function offscreen(stage, type = sumsOf(stage)?.type) {
   stage.resize();
   const { width, height } = stage.canvas;
+  drawPrepasses(stage, width, height);
   return new WebGLRenderTarget(width, height, { depthBuffer: false, ...(type === undefined ? {} : { type }) });
+}
+
+/**
+ * Draws the scene's own pre-passes (Prepass: the cone pass, a tile mask) for a frame of width × height, as
+ * a frame would; not a Shadertoy program's buffers, whose state a draw would step on.
+ */
+export function drawPrepasses(stage, width, height) {
+  const frame = { renderer: stage.renderer, width, height, frozen: true, changed: true };
+  for (const part of stage.parts) if (part instanceof Prepass) part.draw(frame);
+  stage.renderer.setRenderTarget(null);
 }
 
 /** Runs `body` with the uniforms in `overrides` set, then puts the old values back. */
