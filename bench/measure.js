@@ -80,6 +80,17 @@ export function stepStats(raw) {
 // The error measure the quality panel shows too (its presets measured on the visitor's machine).
 export { imageError };
 
+/** A hit mask of `size` at `target`, each pixel the nearest's (a blend of hit and miss is neither). */
+function nearestMask(mask, [width, height], [toWidth, toHeight]) {
+  if (width === toWidth && height === toHeight) return mask;
+  const out = new Uint8Array(toWidth * toHeight);
+  const at = (i, from, to) => Math.min(from - 1, Math.floor(((i + 0.5) * from) / to));
+  for (let y = 0; y < toHeight; y++)
+    for (let x = 0; x < toWidth; x++)
+      out[y * toWidth + x] = mask[at(y, height, toHeight) * width + at(x, width, toWidth)];
+  return out;
+}
+
 /** Share of pixels whose hit masks differ. */
 export function maskDifference(a, b) {
   let diff = 0;
@@ -92,7 +103,7 @@ export function maskDifference(a, b) {
  * (`{ image, mask, size }`, or null for the reference itself); the page is left compiled with
  * the setting's display view. A setting drawn at a render scale has its steps counted per pixel
  * it draws, and its image and hit mask compared as the page shows them, upscaled to the
- * reference's size (resampleBilinear).
+ * reference's size (resampleBilinear; the mask by nearest pixel).
  */
 export async function measureSetting(page, settings, reference) {
   await configure(page, { ...settings, view: 'raw' });
@@ -102,7 +113,7 @@ export async function measureSetting(page, settings, reference) {
   const { pixels, size } = await readImage(page);
   const shown = (image) => (reference ? resampleBilinear(image, size, reference.size) : image);
   const image = shown(pixels);
-  const mask = stepStats(shown(raw.pixels)).mask;
+  const mask = reference ? nearestMask(steps.mask, size, reference.size) : steps.mask;
   const error = reference ? imageError(image, reference.image) : { rmse: 0, offShare: 0 };
   const maskDiff = reference ? maskDifference(mask, reference.mask) : 0;
   return {
@@ -210,7 +221,12 @@ async function pageTimeRound(ids, r, frames) {
   stage.resize();
   const pass = stage.pass;
   const current = pass.mesh.material;
-  const savedValues = Object.fromEntries(Object.entries(stage.uniforms).map(([name, u]) => [name, u.value]));
+  // As keepVariant keeps them: not the samplers, whose pre-pass targets the round may remake.
+  const savedValues = Object.fromEntries(
+    Object.entries(stage.uniforms)
+      .filter(([, u]) => !u.value?.isTexture)
+      .map(([name, u]) => [name, u.value]),
+  );
   const out = Object.fromEntries(ids.map((id) => [id, { ms: [], gpuMs: ext ? [] : null }]));
   const pixel = new Uint8Array(4);
   const read = () => gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, pixel);
@@ -227,6 +243,7 @@ async function pageTimeRound(ids, r, frames) {
       if (stage.uniforms[name]) stage.uniforms[name].value = value;
     stage.output.fit(...variant.size); // its render scale's size (the untimed draw below pays for a resize)
     stage.uniforms.resolution.value.set(...variant.size);
+    stage.builtins.set(stage.uniforms, stage); // the mouse, in pixels of that size
     // The scene's pre-passes (the cone pass) at that size, untimed: the pass reads them per block of pixels.
     if (String(prepassSize) !== String(variant.size)) profile.drawPrepasses(stage, ...variant.size);
     prepassSize = variant.size;

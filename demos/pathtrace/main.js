@@ -1,7 +1,7 @@
 import fragmentShader from './scene.glsl';
 
 // Samples per frame, bounce depth, Russian roulette, MIS, low-discrepancy first samples and the
-// firefly clamp, compile-time. `accumulator` tells the page
+// firefly clamp, compile-time. `runtime` tells the page
 // to give the runtime the same samples per frame, so that its sample count stays right.
 export const pathQuality = {
   knobs: [

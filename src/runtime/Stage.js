@@ -317,14 +317,22 @@ export class Stage {
     this.uniforms.resolution.value.set(this.canvas.width, this.canvas.height);
   }
 
+  /**
+   * Sizes the frame and sets the built-in uniforms for it (the mouse is in pixels of that size), as a
+   * frame does first; profiling renders offscreen after it.
+   */
+  prepare() {
+    this.resize();
+    this.builtins.set(this.uniforms, this);
+  }
+
   /** Draws one frame now. */
   draw() {
     const started = performance.now();
     const reason = this.scheduler.take(this);
     this.timer.begin();
     try {
-      this.resize();
-      this.builtins.set(this.uniforms, this);
+      this.prepare();
       if (!this.halted) this.render(reason === 'changed' || reason === 'input');
     } catch (error) {
       this.halt(error);

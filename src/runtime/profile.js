@@ -18,11 +18,11 @@ const denoiserOf = (stage) => stage.parts.find((p) => p instanceof Denoiser) ?? 
 
 /**
  * A target at the canvas's size, in the accumulation's type for an accumulating scene (it writes sums),
- * with the scene's pre-passes drawn at that size first: a size changed since the last frame (a preset's
- * render scale) would leave them at the old one.
+ * with the built-in uniforms and the scene's pre-passes set for that size first: a size changed since
+ * the last frame (a preset's render scale) would leave them at the old one.
  */
 function offscreen(stage, type = sumsOf(stage)?.type) {
-  stage.resize();
+  stage.prepare(); // the mouse uniform too: it is in pixels of the frame's size
   const { width, height } = stage.canvas;
   drawPrepasses(stage, width, height);
   return new WebGLRenderTarget(width, height, { depthBuffer: false, ...(type === undefined ? {} : { type }) });

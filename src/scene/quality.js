@@ -127,7 +127,9 @@ export function sceneInputs(scene, state, extraDefines = {}) {
  */
 export function refinedPreset(quality, state) {
   if (!quality?.refined || !state || state.live || (state.view ?? 'off') !== 'off') return null;
-  const shown = Object.keys(quality.presets).find((name) => samePreset(quality.presets[name], state.values));
+  // Only the compiled knobs say which preset is shown: one the runtime reads (a render scale) changes no defines.
+  const compiled = quality.knobs.filter((k) => k.define).map((k) => k.name);
+  const shown = Object.keys(quality.presets).find((name) => samePreset(quality.presets[name], state.values, compiled));
   const up = shown !== undefined && Object.hasOwn(quality.refined, shown) ? quality.refined[shown] : null;
   return up && Object.hasOwn(quality.presets, up) ? up : null;
 }
@@ -140,16 +142,17 @@ export function refinedDefines(scene, state, extraDefines = {}) {
   return { ...scene.defines, ...q.defines, ...extraDefines };
 }
 
-const samePreset = (preset, values) =>
-  Object.keys({ ...preset, ...values }).every((name) => Number(preset[name]) === Number(values[name]));
+const samePreset = (preset, values, names) =>
+  names.every((name) => preset[name] === values[name] || Number(preset[name]) === Number(values[name]));
 
 /**
  * Recompiles `stage` with a scene's inputs for a knob state (see sceneInputs): the knob
- * uniforms and the accumulator's knobs first, then the shader. @returns {object[]} errors
+ * uniforms and the knobs the runtime reads first, then the shader. @returns {object[]} errors
  */
 export function rebuildScene(stage, scene, state, extraDefines = {}) {
   const inputs = sceneInputs(scene, state, extraDefines);
   for (const [name, { value }] of Object.entries(inputs.uniforms)) stage.setUniform(name, value);
+  if (!scene.quality) stage.setSampling({ renderScale: 1 }); // no knob table now: a preset's scale is undone
   applyStageKnobs(stage, scene.quality, state);
   return stage.setShader(inputs.fragmentShader, inputs.defines, inputs.refinedDefines);
 }

@@ -6,7 +6,7 @@ import { imageError, resampleBilinear } from '../runtime/imageError.js';
  * profile.timeFrames) and read back; its error is against the `reference` preset's image, as
  * bench/REPORT.md measures it (imageError). All in one task, so the canvas shows no preset but
  * the page's own, whose settings are put back after, even when a preset fails to compile. A
- * preset drawn at a render scale (the `scale` knob) is timed at its own size and compared as
+ * preset drawn at a render scale (the `pixelscale` knob) is timed at its own size and compared as
  * the page shows it, upscaled to the reference's size (resampleBilinear).
  * @param {{ stage: object, quality: object, state: object, rebuild: () => object[], frames?: number }} options
  * @returns {Promise<{ preset: string, ms: number, rmse: number, offShare: number, width: number, height: number }[]>}

@@ -94,3 +94,23 @@ describe("the element's draft attribute", () => {
     expect(warnings.join('\n')).toMatch(/no draft first for a program with buffers/);
   });
 });
+
+describe("the element's quality attribute and the draft's pixel scale", () => {
+  it('draws draft at half of each side, and in full once the attribute is gone', async () => {
+    const page = await browser().newPage();
+    await page.goto(`${siteUrl}fixtures/element/`, { waitUntil: 'load' });
+    await page.waitForFunction(() => window.raylabElement);
+    const sizes = await page.evaluate(async (image) => {
+      const holder = document.createElement('div');
+      holder.innerHTML = `<raylab-scene quality="draft" time="1" style="width: 160px; height: 90px"><script type="x-shader/x-fragment">${image}</script></raylab-scene>`;
+      document.body.append(holder);
+      const scene = holder.querySelector('raylab-scene');
+      const draft = await scene.ready;
+      scene.removeAttribute('quality');
+      const full = await scene.ready; // a new one, for the frame the change asks for
+      return { draft: [draft.width, draft.height], full: [full.width, full.height] };
+    }, IMAGE);
+    await page.close();
+    expect(sizes).toEqual({ draft: [80, 45], full: [160, 90] });
+  });
+});

@@ -59,7 +59,7 @@ describe("the quality panel's presets, measured on the visitor's machine", () =>
 
     expect(shot.problems).toEqual([]);
     expect(measured.map((m) => m.preset)).toEqual(['draft', 'balanced', 'high', 'reference']);
-    // draft is drawn at half of each side (its `scale` knob), the others at the frame's size.
+    // draft is drawn at half of each side (its `pixelscale` knob), the others at the frame's size.
     expect(sizes).toEqual({ draft: [48, 27], balanced: [96, 54], high: [96, 54], reference: [96, 54] });
     for (const m of measured) {
       expect([m.width, m.height], m.preset).toEqual(sizes[m.preset]);

@@ -70,23 +70,38 @@ describe('quality presets, knobs and views', () => {
     expect(Buffer.from(pixels).length).toBeGreaterThan(1000);
   });
 
-  it("draft is drawn at half of each side, times the page's ?scale; the knob moves it without a recompile", async () => {
+  it("draft is drawn at half of each side, times the page's ?scale", async () => {
     const shot = await capturePage(browser(), csg('quality=draft&scale=0.5'), { keepOpen: true });
-    const sizes = await shot.page.evaluate(async () => {
-      const { stage } = window.raylab;
-      const drawn = await window.raylab.ready;
-      const program = stage.pass.mesh.material;
-      stage.setSampling({ renderScale: 1 }); // as the panel's row does
-      const next = await stage.nextFrame();
-      return {
-        draft: [drawn.width, drawn.height],
-        full: [next.width, next.height],
-        same: stage.pass.mesh.material === program,
-      };
-    });
+    const drawn = await shot.page.evaluate(() => window.raylab.ready);
     await shot.page.close();
     expect(shot.problems).toEqual([]);
-    expect(sizes).toEqual({ draft: [40, 23], full: [80, 45], same: true });
+    expect([drawn.width, drawn.height]).toEqual([40, 23]);
+  });
+
+  it("the panel's pixel scale row moves the draft's scale with no recompile", async () => {
+    const page = await browser().newPage();
+    await page.setViewport({ width: 900, height: 600, deviceScaleFactor: 1 });
+    await page.goto(`${siteUrl}${demoPath('csg')}?quality=draft`, { waitUntil: 'load' });
+    const result = await page.evaluate(async () => {
+      const { stage } = window.raylab;
+      await window.raylab.ready;
+      await stage.nextFrame(); // past the first frame's draft
+      const before = [stage.canvas.width, stage.canvas.clientWidth];
+      const program = stage.pass.mesh.material;
+      const row = [...document.querySelectorAll('.lil-gui .lil-controller')].find(
+        (el) => el.querySelector('.lil-name')?.textContent === 'pixel scale (of each side)',
+      );
+      const input = row.querySelector('input');
+      input.value = '1';
+      input.dispatchEvent(new Event('input', { bubbles: true }));
+      input.dispatchEvent(new Event('change', { bubbles: true }));
+      const next = await stage.nextFrame();
+      return { before, after: [next.width, stage.canvas.clientWidth], same: stage.pass.mesh.material === program };
+    });
+    await page.close();
+    expect(result.before[0]).toBe(Math.round(result.before[1] / 2));
+    expect(result.after[0]).toBe(result.after[1]);
+    expect(result.same).toBe(true);
   });
 
   it('stats(), the render scale, and the panel only outside captures', async () => {

@@ -39,6 +39,15 @@ describe("a still scene's refined samples, one preset up", () => {
     expect(refinedDefines(scene, setByHand)).toMatchObject({ RAYMARCH_STEPS: '192' });
   });
 
+  it('a knob the runtime reads (the pixel scale) leaves the preset shown, and the refinement, as they were', () => {
+    const scaled = state('balanced');
+    scaled.values.pixelscale = 0.75;
+    expect(refinedDefines(scene, scaled)).toMatchObject({ RAYMARCH_STEPS: '192' });
+    // The cone knob is in the table but in no preset here: absent on both sides is the same.
+    expect(raymarchQuality.presets.balanced.cone).toBeUndefined();
+    expect(refinedDefines(scene, state('draft'))).toMatchObject({ RAYMARCH_STEPS: '96' });
+  });
+
   it('a knob table without `refined`, or a scene without one, refines as drawn', () => {
     const { refined, ...plain } = raymarchQuality;
     expect(refined).toBeDefined();
