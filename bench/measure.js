@@ -241,9 +241,7 @@ async function pageTimeRound(ids, r, frames) {
     pass.mesh.material = variant.material;
     for (const [name, value] of Object.entries(variant.values))
       if (stage.uniforms[name]) stage.uniforms[name].value = value;
-    stage.output.fit(...variant.size); // its render scale's size (the untimed draw below pays for a resize)
-    stage.uniforms.resolution.value.set(...variant.size);
-    stage.builtins.set(stage.uniforms, stage); // the mouse, in pixels of that size
+    stage.prepare(variant.size); // its render scale's size and mouse (the untimed draw below pays for a resize)
     // The scene's pre-passes (the cone pass) at that size, untimed: the pass reads them per block of pixels.
     if (String(prepassSize) !== String(variant.size)) profile.drawPrepasses(stage, ...variant.size);
     prepassSize = variant.size;

@@ -311,18 +311,21 @@ export class Stage {
     return bufferSizeFor(this.canvas, this.renderer.getContext(), ratio, budget);
   }
 
-  /** Sizes the frame to the canvas's CSS size times the capped pixel ratio, as the output fits it. */
-  resize() {
-    this.output.fit(...this.bufferSize());
+  /**
+   * Sizes the frame to `size` (by default the canvas's CSS size times the capped pixel ratio and the
+   * parts' scales), as the output fits it.
+   */
+  resize(size = this.bufferSize()) {
+    this.output.fit(...size);
     this.uniforms.resolution.value.set(this.canvas.width, this.canvas.height);
   }
 
   /**
-   * Sizes the frame and sets the built-in uniforms for it (the mouse is in pixels of that size), as a
-   * frame does first; profiling renders offscreen after it.
+   * Sizes the frame (`size`: the parts' by default) and sets the built-in uniforms for it (the mouse is
+   * in pixels of that size), as a frame does first; profiling renders offscreen after it.
    */
-  prepare() {
-    this.resize();
+  prepare(size = this.bufferSize()) {
+    this.resize(size);
     this.builtins.set(this.uniforms, this);
   }
 
