@@ -10,7 +10,7 @@ import { shaderAt } from './baseline.js';
 const SIZE = [160, 120];
 const BASELINE = '5253abe'; // the integrator before regularisation and denoising
 const PER_SAMPLE = { spf: 64 }; // the sample indices (and so the image) do not depend on it; one frame holds a count up to 64
-const UNREGULARISED = { ...PER_SAMPLE, reg: 0 };
+const PLAIN = { ...PER_SAMPLE, reg: 0, caustics: 0 }; // every path found by chance: no bias but the bounce limit
 const COUNTS = [4, 16, 64, 256];
 const DENOISE_COUNTS = [1, 4, 16];
 const CLAMPS = [20, 5];
@@ -99,10 +99,11 @@ function errors(image, reference) {
   return { linear: rmse(image, reference), display: rmse(a, b), off48: shareOff(a, b, 48) };
 }
 
-// The two integrators: the baseline's shader and today's, each at the balanced preset.
+// The integrators: the baseline's shader, the regularised one before caustics were sampled, and today's default.
 const INTEGRATORS = [
   { id: 'baseline', label: `before (${BASELINE})`, baseline: true, values: {} },
-  { id: 'today', label: 'regularised (default)', baseline: false, values: {} },
+  { id: 'regularised', label: 'regularised (reg 0.3)', baseline: false, values: { reg: 0.3, caustics: 0 } },
+  { id: 'today', label: 'caustics sampled (default)', baseline: false, values: {} },
 ];
 
 /** RMSE at each sample count against the integrator's own 4096-sample image and against the truth. */
@@ -193,11 +194,11 @@ export async function measurePathtrace(bench) {
   await page.evaluate(() => window.raylab.ready);
   await page.evaluate((source) => (window.raylabBaseline = source), shaderAt(BASELINE, 'demos/pathtrace/scene.glsl'));
   const truthSamples = bench.quick ? 512 : 8192;
-  const truth = await render(page, { preset: 'balanced', values: UNREGULARISED }, { count: truthSamples });
+  const truth = await render(page, { preset: 'balanced', values: PLAIN }, { count: truthSamples });
   bench.log(`pathtrace truth: ${truth.samples} samples in ${(truth.ms / 1000).toFixed(1)} s`);
   const curves = [];
   for (const integrator of INTEGRATORS) curves.push(await convergence(page, integrator, truth, bench));
-  const reference = curves[1].mean;
+  const reference = curves[curves.length - 1].mean;
   const denoised = await denoiser(page, reference, truth.mean, bench);
   const clamped = await clamps(page, reference, bench);
   const timed = await equalTime(page, truth, denoised[denoised.length - 1].ms, bench);

@@ -210,10 +210,10 @@ export function pathtraceSection(p) {
   return [
     '## Path tracer: convergence, fireflies, denoising',
     '',
-    `The Cornell box at ${p.size.join('×')}, the balanced preset (8 bounces), against the integrator of ${p.baseline} (MIS, low-discrepancy first samples, no regularisation), measured in the same run. Errors are RMSE over pixels and channels of the mean radiance, linear and on the display's 0..255 scale (ACES and sRGB, as the page shows it), and the share of pixels off by more than 48/255 in some channel. **Own**: against the integrator's own ${p.curves[0].referenceSamples}-sample image, so the error is its noise (that image holds the run's samples: this lowers an RMSE by the factor √(1 − n/N), at most 3% here). **Truth**: against the unregularised integrator at ${p.truthSamples} samples, so the error counts the regularisation's bias too. docs/path-tracing.md says what each method does.`,
+    `The Cornell box at ${p.size.join('×')}, the balanced preset (8 bounces; its caustics sampled through the balls at the first diffuse hit), against the integrator of ${p.baseline} (MIS, low-discrepancy first samples, no regularisation) and the regularised one that came before the sampled caustics, measured in the same run. Errors are RMSE over pixels and channels of the mean radiance, linear and on the display's 0..255 scale (ACES and sRGB, as the page shows it), and the share of pixels off by more than 48/255 in some channel. **Own**: against the integrator's own ${p.curves[0].referenceSamples}-sample image, so the error is its noise (that image holds the run's samples: this lowers an RMSE by the factor √(1 − n/N), at most 3% here). **Truth**: against the plain integrator (every path found by chance: no regularisation, no caustics sampled) at ${p.truthSamples} samples, so the error counts the regularisation's bias too, and any the sampled caustics had. docs/path-tracing.md says what each method does.`,
     '',
     ...convergenceTable(p.curves),
-    ...pathtraceVerdicts(p.curves),
+    ...pathtraceVerdicts([p.curves[0], p.curves[p.curves.length - 1]]),
     ...denoiserTable(p.denoised),
     ...clampTable(p.clamped),
     ...equalTimeTable(p.timed),

@@ -56,8 +56,10 @@ export const demos = [
   {
     slug: 'pathtrace',
     title: 'Path tracing',
-    description: 'A Cornell box path traced with next-event estimation, accumulated progressively.',
-    capture: 'spp=64',
+    description:
+      "A Cornell box path traced with next-event estimation, the balls' caustics sampled through them, accumulated progressively.",
+    // 16 samples a frame: the same samples as one a frame, in fewer frames (less wall time).
+    capture: 'spp=64&spf=16',
   },
   {
     slug: 'studio',

@@ -48,15 +48,36 @@ export const pathQuality = {
   default: 'balanced',
 };
 
+// The Cornell box's table: the same knobs, and its balls' caustics sampled through them (manifold NEE) at the
+// first diffuse hits past the draft; regularisation smooths the rest (light that meets the balls later on).
+const CAUSTICS = {
+  name: 'caustics',
+  label: 'caustics sampled through the balls from the first N diffuse hits (manifold NEE; 0 off)',
+  define: 'PATH_CAUSTICS',
+  type: 'int',
+  min: 0,
+  max: 64,
+};
+export const cornellQuality = {
+  knobs: [...pathQuality.knobs, CAUSTICS],
+  presets: {
+    draft: { ...pathQuality.presets.draft, caustics: 0 },
+    balanced: { ...pathQuality.presets.balanced, caustics: 1 },
+    high: { ...pathQuality.presets.high, caustics: 2 },
+    reference: { ...pathQuality.presets.reference, caustics: 32 },
+  },
+  default: 'balanced',
+};
+
 /** What a demo module of this integrator holds but its name: the same knobs, accumulation and denoised preview. */
-export function pathTracedDemo(fragmentShader) {
+export function pathTracedDemo(fragmentShader, quality = pathQuality) {
   return {
     draftFirst: true, // a first frame of its own takes over half a second on software GL (bench/REPORT.md, first frame)
     fragmentShader,
-    quality: pathQuality,
+    quality,
     accumulate: { samplesPerFrame: 1, exposure: 1.0 },
     denoise: true, // scene.glsl writes the denoiser's guide under RAYLAB_GUIDE
   };
 }
 
-export default { name: 'pathtrace', ...pathTracedDemo(fragmentShader) };
+export default { name: 'pathtrace', ...pathTracedDemo(fragmentShader, cornellQuality) };

@@ -2,7 +2,8 @@
 // a glass sphere under an area light in the ceiling. Each frame adds PATH_SAMPLES samples per
 // pixel to a float accumulation (the page shows the count); a drag orbits the camera a little
 // and starts over. Next-event estimation samples the light from every diffuse hit, weighed
-// against the BSDF's own samples of it by multiple importance sampling.
+// against the BSDF's own samples of it by multiple importance sampling; past the draft, the
+// light is sampled through the two balls too (their caustics: PATH_CAUSTICS, sceneCausticSphere).
 uniform vec2 resolution;
 uniform vec4 mouse;
 uniform int samples; // samples per pixel accumulated before this frame (the runtime's)
@@ -121,7 +122,13 @@ float sceneLightPdf(vec3 p, vec3 wi, float t, int lightId) {
   return wi.y <= 0.0 ? 0.0 : t * t / (wi.y * area);
 }
 
-#pragma glslify: pathPixel = require('../../shaders/path/pathPixel.glsl', intersect = sceneIntersect, material = sceneMaterial, environment = sceneEnvironment, sampleLight = sceneSampleLight, lightPdf = sceneLightPdf)
+// The balls whose caustics the integrator samples through them (PATH_CAUSTICS): their ids and spheres.
+int sceneCausticSphere(int i, out vec4 ball) {
+  ball = i == 0 ? MIRROR_BALL : GLASS_BALL;
+  return i == 0 ? MIRROR : i == 1 ? GLASS : -1;
+}
+
+#pragma glslify: pathPixel = require('../../shaders/path/pathPixel.glsl', intersect = sceneIntersect, material = sceneMaterial, environment = sceneEnvironment, sampleLight = sceneSampleLight, lightPdf = sceneLightPdf, causticSphere = sceneCausticSphere)
 #pragma glslify: pathGuide = require('../../shaders/path/pathGuide.glsl', intersect = sceneIntersect, material = sceneMaterial)
 
 void main() {

@@ -1,7 +1,8 @@
 /*
 description: A pixel's PATH_SAMPLES path-traced samples, jittered over it, as vec4(sum of radiance, count)
 use: vec4 pathPixel(vec3 eye, mat3 camera, float fov, vec2 fragCoord, vec2 resolution, int firstSample)
-  bound at require time: intersect, material, environment, sampleLight, lightPdf, as pathTrace's
+  bound at require time: intersect, material, environment, sampleLight, lightPdf (causticSphere with PATH_CAUSTICS),
+  as pathTrace's
 options:
   - PATH_SAMPLES: 1, samples a call (an accumulating scene's samples a frame)
   - PATH_LDS: 0, jitter and the first hit's light and BSDF samples from kroneckerSample, rotated per pixel
@@ -15,7 +16,7 @@ source: Pharr, Jakob and Humphreys, Physically Based Rendering, 3rd ed., ch. 7 (
 #pragma glslify: randomSeed = require('./randomSeed.glsl')
 #pragma glslify: random01 = require('./random01.glsl')
 #pragma glslify: kroneckerSample = require('./kroneckerSample.glsl')
-#pragma glslify: pathTrace = require('./pathTrace.glsl', intersect = intersect, material = material, environment = environment, sampleLight = sampleLight, lightPdf = lightPdf)
+#pragma glslify: pathTrace = require('./pathTrace.glsl', intersect = intersect, material = material, environment = environment, sampleLight = sampleLight, lightPdf = lightPdf, causticSphere = causticSphere)
 
 #ifndef PATH_SAMPLES
 #define PATH_SAMPLES 1

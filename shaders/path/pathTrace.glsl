@@ -15,16 +15,20 @@ options:
   - PATH_IOR: 1.5, the glass's index of refraction
   - PATH_ROUGH: 0, material() has a last `out float roughness` (GGX alpha = roughness^2; else metal's is 0.5)
   - PATH_REGULARISE: 0.0, spread (radians) of the lobe replacing a mirror or glass-exit bounce after a scattering one
+  - PATH_CAUSTICS: 0, the first N scattering hits sample the light through bound int causticSphere(int i, out vec4 ball)
   - PATH_REGULARISE_HOLD: 64.0, the spread is PATH_REGULARISE (1 + sampleIndex / PATH_REGULARISE_HOLD)^(-1/6)
 exact: unbiased but for the bounce limit, PATH_CLAMP, PATH_REGULARISE (consistent: its bias vanishes as samples
-  grow when sampleIndex counts them) and float32 rounding
+  grow when sampleIndex counts them), chains sphereCaustic misses, and float32 rounding
 returns: the radiance estimate of one sample (linear)
-range: |rd| = 1; rng from randomSeed. pathTrace(ro, rd, rng, vec4 first) takes the first scattering hit's light and
-  BSDF samples from first.xy and first.zw in [0, 1) (e.g. kroneckerSample's), the rest from rng;
-  pathTrace(ro, rd, rng, first, float sampleIndex) also says which sample of the pixel this is (first.x < 0: rng)
+range: |rd| = 1; rng from randomSeed; PATH_CAUSTICS: causticSphere gives ball i's id (-1 past the last, at most 4),
+  each clear inside; area lights of uniform radiance (lightPdf ~ t^2 / cos) that sampleLight picks whatever p asks.
+  pathTrace(ro, rd, rng, vec4 first) takes the first scattering hit's light and BSDF samples from first.xy and
+  first.zw in [0, 1) (e.g. kroneckerSample's), the rest from rng; pathTrace(ro, rd, rng, first, float sampleIndex)
+  also says which sample of the pixel this is (first.x < 0: rng)
 source: Kajiya, "The Rendering Equation", SIGGRAPH 1986; Veach and Guibas, "Optimally Combining Sampling Techniques
   for Monte Carlo Rendering", 1995; Kaplanyan and Dachsbacher, "Path Space Regularization for Holistic and Robust
-  Light Transport", Computer Graphics Forum 32(2), 2013
+  Light Transport", Computer Graphics Forum 32(2), 2013; Hanika, Droske and Fascione, "Manifold Next Event
+  Estimation", EGSR 2015
 */
 #pragma glslify: cosineSampleHemisphere = require('./cosineSampleHemisphere.glsl')
 #pragma glslify: random01 = require('./random01.glsl')
@@ -33,6 +37,7 @@ source: Kajiya, "The Rendering Equation", SIGGRAPH 1986; Veach and Guibas, "Opti
 #pragma glslify: ggxSampleVisible = require('./ggxSampleVisible.glsl')
 #pragma glslify: ggxReflection = require('./ggxReflection.glsl')
 #pragma glslify: fresnelSchlick = require('../trace/fresnelSchlick.glsl')
+#pragma glslify: sphereCaustic = require('./sphereCaustic.glsl')
 
 #ifndef PATH_MAX_BOUNCES
 #define PATH_MAX_BOUNCES 8
@@ -57,6 +62,9 @@ source: Kajiya, "The Rendering Equation", SIGGRAPH 1986; Veach and Guibas, "Opti
 #endif
 #ifndef PATH_REGULARISE
 #define PATH_REGULARISE 0.0
+#endif
+#ifndef PATH_CAUSTICS
+#define PATH_CAUSTICS 0
 #endif
 #ifndef PATH_REGULARISE_HOLD
 #define PATH_REGULARISE_HOLD 64.0
@@ -185,6 +193,110 @@ void pathMaterial(int id, vec3 p, out vec3 albedo, out vec3 emission, out int ki
 #endif
 }
 
+#if PATH_CAUSTICS
+// Which of causticSphere's balls this id is (-1: none).
+int pathCausticBall(int id) {
+  for (int i = 0; i < 4; i++) {
+    vec4 ball;
+    int ballId = causticSphere(i, ball);
+    if (ballId < 0) break;
+    if (ballId == id) return i;
+  }
+  return -1;
+}
+
+// The light reached from a scattering vertex through one ball's mirror bounce or two refractions (manifold
+// next-event estimation): a ball and a chain picked at random, a light point from u, sphereCaustic's chain to it.
+// Its estimate per area of the light: Le f T |d omega / dA| cos_light / p_A, where Le = (sampleLight's
+// value) * lightPdf, and cos_light / p_A = t^2 / lightPdf at the exit point (a uniform area light's pdf).
+// Its two shadow rays come back in legs (origin, length to reach) and along, for the caller: tested there, not here,
+// they cost SwiftShader's compiler 1 s of a program's build, not 5.
+vec3 pathCausticLight(PathLobe lobe, vec3 p, float offset, vec2 u, int bounce, inout uint rng, out vec4 legs[2],
+                      out vec3 along[2], out int ballId) {
+  legs[0] = vec4(0.0);
+  legs[1] = vec4(0.0);
+  along[0] = vec3(0.0, 1.0, 0.0);
+  along[1] = vec3(0.0, 1.0, 0.0);
+  ballId = -1;
+  int balls = 0;
+  for (int i = 0; i < 4; i++) {
+    vec4 unused;
+    if (causticSphere(i, unused) < 0) break;
+    balls++;
+  }
+  if (balls == 0) return vec3(0.0);
+  vec4 ball;
+  int id = causticSphere(min(int(random01(rng) * float(balls)), balls - 1), ball);
+  vec3 albedo, emission;
+  int kind;
+  float roughness;
+  pathMaterial(id, ball.xyz, albedo, emission, kind, roughness);
+  bool refracts = kind == 2 && random01(rng) < 0.75; // glass: mostly its transmitted caustic, else its glint
+  float pick = random01(rng);
+  float chance = kind == 2 ? (refracts ? 0.75 : 0.25) : 1.0;
+  // The paths that find this chain by chance are cut at the same bounce.
+  if ((kind != 1 && kind != 2) || bounce + (refracts ? 3 : 2) > PATH_MAX_BOUNCES) return vec3(0.0);
+  vec3 wi;
+  float dist;
+  int lightId;
+  // The light point as seen from the ball's centre, which faces the light wherever a chain leaves toward it.
+  vec3 li = sampleLight(ball.xyz, u, wi, dist, lightId);
+  float pdfHere = lightPdf(ball.xyz, wi, dist, lightId);
+  if (dot(li, li) == 0.0 || pdfHere <= 0.0) return vec3(0.0);
+  vec3 y = ball.xyz + wi * dist;
+  vec3 entry, leave;
+  vec4 found = sphereCaustic(p, y, ball, refracts ? float(PATH_IOR) : 0.0, pick, entry, leave);
+  if (found.w <= 0.0) return vec3(0.0);
+  vec3 toBall = normalize(entry - p);
+  vec4 f = pathLobeEval(lobe, toBall);
+  float toLight = length(y - found.xyz);
+  float pdfThere = lightPdf(found.xyz, leave, toLight, lightId);
+  if (dot(f.rgb, f.rgb) == 0.0 || pdfThere <= 0.0) return vec3(0.0);
+  vec3 inside;
+  float fresnel = pathGlassFresnel(toBall, normalize(entry - ball.xyz), true, inside);
+  float passes = kind == 1 ? 1.0 : fresnel; // the share of the paths the delta bounces send this way
+  if (kind == 2 && refracts) {
+    vec3 unused;
+    passes = (1.0 - fresnel) * (1.0 - pathGlassFresnel(inside, -normalize(found.xyz - ball.xyz), false, unused));
+  }
+  vec3 tint = (refracts ? albedo * albedo : albedo) * passes;
+  // Weighed against the paths that find the chain by chance (they take over at the caustic's folds).
+  float pdfChain = chance / float(balls) * pdfThere / (toLight * toLight * found.w);
+  float weight = pathPowerWeight(pdfChain, f.a * passes);
+  legs[0] = vec4(p + lobe.normal * (dot(toBall, lobe.normal) > 0.0 ? offset : -offset), length(entry - p));
+  along[0] = toBall;
+  legs[1] = vec4(found.xyz + normalize(found.xyz - ball.xyz) * offset, toLight);
+  along[1] = leave;
+  ballId = id;
+  return li * pdfHere * f.rgb * tint * (weight / pdfChain);
+}
+
+// pathCausticLight's pdf per solid angle at x of the chain a path found by chance: x to entry on ball i, out at
+// exit toward the light at y; eta 0 for a reflection.
+float pathCausticPdf(vec3 x, vec3 entry, vec3 exit, vec3 y, int i, float eta, int lightId) {
+  int balls = 0;
+  for (int j = 0; j < 4; j++) {
+    vec4 unused;
+    if (causticSphere(j, unused) < 0) break;
+    balls++;
+  }
+  vec4 ball;
+  int id = causticSphere(i, ball);
+  vec3 albedo, emission;
+  int kind;
+  float roughness;
+  pathMaterial(id, ball.xyz, albedo, emission, kind, roughness);
+  float chance = kind == 2 ? (eta > 0.0 ? 0.75 : 0.25) : 1.0;
+  vec3 fromCentre = y - ball.xyz;
+  if (lightPdf(ball.xyz, normalize(fromCentre), length(fromCentre), lightId) <= 0.0) return 0.0; // not its sample
+  vec3 leave;
+  vec4 found = sphereCaustic(x, y, ball, eta, -1.0, entry, leave);
+  float toLight = length(y - exit);
+  float pdfThere = lightPdf(exit, (y - exit) / toLight, toLight, lightId);
+  return found.w > 0.0 && pdfThere > 0.0 ? chance / float(balls) * pdfThere / (toLight * toLight * found.w) : 0.0;
+}
+#endif
+
 vec3 pathTrace(vec3 ro, vec3 rd, inout uint rng, vec4 first, float sampleIndex);
 
 // Every number from rng (the first scattering hit's too).
@@ -206,6 +318,15 @@ vec3 pathTrace(vec3 ro, vec3 rd, inout uint rng, vec4 first, float sampleIndex) 
   int sampledLight = -1; // the light the last scattering vertex sampled directly
   float bsdfPdf = 0.0; // the solid-angle pdf of the last scattering vertex's direction (for MIS)
   vec3 lastVertex = ro;
+#if PATH_CAUSTICS
+  int chain = 0; // 1: the last vertex sampled the light through the balls, 2: into a glass ball since, 3: out of it
+  int chainBall = -1;
+  float chainPdf = 0.0; // the path's pdf of its chain: the direction at x, times the delta bounces' choices
+  int scatters = 0; // scattering vertices so far
+  vec3 chainEntry = vec3(0.0);
+  vec3 chainExit = vec3(0.0);
+  float chainEta = 0.0;
+#endif
   for (int bounce = 0; bounce <= PATH_MAX_BOUNCES; bounce++) {
     vec3 n;
     int id;
@@ -222,7 +343,17 @@ vec3 pathTrace(vec3 ro, vec3 rd, inout uint rng, vec4 first, float sampleIndex) 
     pathMaterial(id, p, albedo, emission, kind, roughness);
     bool front = dot(rd, n) < 0.0;
     vec3 nf = front ? n : -n;
-    if (front && (countEmission || id != sampledLight)) radiance += pathClamp(throughput * emission, bounce);
+    float share = 1.0; // of a light pathCausticLight samples too, the MIS weight of this path's find
+#if PATH_CAUSTICS
+    int ballHere = pathCausticBall(id);
+    // Once, and only where some path needs it (SwiftShader runs a loop no lane enters not at all).
+    for (int once = 0; once < 1; once++) {
+      if (chain != 3 || !front || dot(emission, emission) == 0.0) break;
+      float pdfCaustic = pathCausticPdf(lastVertex, chainEntry, chainExit, p, chainBall, chainEta, id);
+      share = pathPowerWeight(chainPdf, pdfCaustic);
+    }
+#endif
+    if (front && (countEmission || id != sampledLight)) radiance += pathClamp(throughput * emission * share, bounce);
 #if PATH_NEE && PATH_MIS
     // The sampled light found again by the BSDF sample: counted, weighed against light sampling.
     else if (front && id == sampledLight && bsdfPdf > 0.0) {
@@ -235,15 +366,21 @@ vec3 pathTrace(vec3 ro, vec3 rd, inout uint rng, vec4 first, float sampleIndex) 
     // Glass is regularised where the ray leaves it: the vertex whose light sample can reach the light (entering,
     // the ball itself blocks it), so the caustic's focus is blurred once, not twice.
     bool regularised = scattered && spread > 0.0 && (kind == 1 || !front);
+#if PATH_CAUSTICS
+    // A ball on a chain from a vertex that sampled the light through it stays sharp: the chain is counted there.
+    regularised = regularised && !(ballHere >= 0 && (chain == 1 || chain == 2));
+#endif
     bool delta = (kind == 1 || kind == 2) && !regularised;
+    bool reflects = kind == 1;
+    float reflectance = 1.0;
 
     if (delta && kind == 1) {
       rd = reflect(rd, nf);
       ro = p + nf * offset;
     } else if (delta) {
       vec3 refracted;
-      float reflectance = pathGlassFresnel(rd, nf, front, refracted);
-      bool reflects = random01(rng) < reflectance;
+      reflectance = pathGlassFresnel(rd, nf, front, refracted);
+      reflects = random01(rng) < reflectance;
       rd = reflects ? reflect(rd, nf) : refracted;
       ro = p + (reflects ? nf : -nf) * offset;
     } else {
@@ -255,6 +392,25 @@ vec3 pathTrace(vec3 ro, vec3 rd, inout uint rng, vec4 first, float sampleIndex) 
       int lightId;
       radiance += pathClamp(throughput * pathDirectLight(lobe, p, offset, uLight, lightId), bounce);
       sampledLight = lightId;
+#endif
+#if PATH_NEE && PATH_CAUSTICS
+      // One trip, for paths within their first PATH_CAUSTICS scattering hits (a loop no lane enters costs nothing).
+      for (int once = 0; once < 1; once++) {
+        if (scatters >= PATH_CAUSTICS) break;
+        vec4 legs[2];
+        vec3 along[2];
+        int ballId;
+        vec3 c = pathCausticLight(lobe, p, offset, uLight, bounce, rng, legs, along, ballId);
+        // Unblocked to the ball (the first leg ends on it, nearer than entry by the offset) and on to the light.
+        bool blocked = false;
+        for (int leg = 0; leg < 2; leg++) {
+          vec3 sn;
+          int sid;
+          float ts = intersect(legs[leg].xyz, along[leg], sn, sid);
+          blocked = blocked || (ts >= 0.0 && ts <= legs[leg].w * (1.0 - 1e-3) && (leg == 1 || sid != ballId));
+        }
+        if (!blocked) radiance += pathClamp(throughput * c, bounce);
+      }
 #endif
       vec4 sampled = pathLobeSample(lobe, uBsdf, rng, rd);
       if (sampled.a <= 0.0) break;
@@ -269,6 +425,25 @@ vec3 pathTrace(vec3 ro, vec3 rd, inout uint rng, vec4 first, float sampleIndex) 
       bsdfPdf = 0.0;
     }
     countEmission = delta || PATH_NEE == 0;
+#if PATH_CAUSTICS
+    float chose = kind == 1 ? 1.0 : reflects ? reflectance : 1.0 - reflectance;
+    if (!delta) {
+      chain = PATH_NEE != 0 && scatters < PATH_CAUSTICS ? 1 : 0;
+      chainPdf = bsdfPdf;
+      scatters++;
+    } else if (chain == 1 && ballHere >= 0 && front) {
+      chain = reflects ? 3 : 2;
+      chainBall = ballHere;
+      chainPdf *= chose;
+      chainEntry = p;
+      chainExit = p;
+      chainEta = reflects ? 0.0 : float(PATH_IOR);
+    } else if (chain == 2 && ballHere == chainBall && !front && !reflects) {
+      chain = 3;
+      chainPdf *= chose;
+      chainExit = p;
+    } else chain = 0;
+#endif
 
     if (bounce >= PATH_RR_START) {
       float survive = clamp(max(throughput.x, max(throughput.y, throughput.z)), 0.05, 1.0);

@@ -5,13 +5,13 @@ import { runKernel } from '../helpers/readback.js';
 // The integrator chunk (shaders/path/pathTrace.glsl) on analytic scenes whose answer is
 // known, read back as float32. Images are SIZE x SIZE; each kernel call takes SAMPLES
 // samples per pixel starting at sample index OFFSET (the seed the demo gets from `samples`).
-const integrator = (scene) => `
+const integrator = (scene, bound = '') => `
 #pragma glslify: intersectSphere = require('../shaders/trace/intersectSphere.glsl')
 #pragma glslify: randomSeed = require('../shaders/path/randomSeed.glsl')
 #pragma glslify: random01 = require('../shaders/path/random01.glsl')
 #pragma glslify: kroneckerSample = require('../shaders/path/kroneckerSample.glsl')
 ${scene}
-#pragma glslify: pathTrace = require('../shaders/path/pathTrace.glsl', intersect = sceneIntersect, material = sceneMaterial, environment = sceneEnvironment, sampleLight = sceneSampleLight, lightPdf = sceneLightPdf)
+#pragma glslify: pathTrace = require('../shaders/path/pathTrace.glsl', intersect = sceneIntersect, material = sceneMaterial, environment = sceneEnvironment, sampleLight = sceneSampleLight, lightPdf = sceneLightPdf${bound})
 vec4 kernel(vec4 a, vec4 b, int index) {
   ivec2 pixel = ivec2(index % SIZE, index / SIZE);
   vec2 uv = (vec2(pixel) + 0.5) / float(SIZE) * 2.0 - 1.0;
@@ -422,6 +422,103 @@ describe('path tracing: regularisation of delta bounces after a diffuse one', ()
     expect(errors[3]).toBeLessThan(0.015);
     // As far off as the plain mirror with the same samples (its noise), give or take 1%.
     expect(late).toBeLessThan(plainLate + 0.01);
+  });
+});
+
+// A diffuse floor (albedo 0.7) and back wall under a small light quad (y = 2.4, facing down), with a
+// glass ball (index 1.5) and a mirror ball standing on the floor: their caustics on the floor and
+// wall are reached from a diffuse hit only through a ball, so next-event estimation cannot see them.
+const BALLS = integrator(
+  `
+const vec4 GLASS_BALL = vec4(0.35, 0.55, 0.0, 0.45);
+const vec4 MIRROR_BALL = vec4(-0.55, 0.4, -0.2, 0.35);
+const float LIGHT_HALF = 0.2;
+const float LIGHT_LE = 40.0;
+float sceneIntersect(vec3 ro, vec3 rd, out vec3 n, out int id) {
+  float best = 1e30;
+  id = -1;
+  if (rd.y < 0.0 && ro.y > 0.0) { best = -ro.y / rd.y; n = vec3(0.0, 1.0, 0.0); id = 0; }
+  if (rd.z < 0.0 && ro.z > -1.0) {
+    float tw = (-1.0 - ro.z) / rd.z;
+    if (tw < best) { best = tw; n = vec3(0.0, 0.0, 1.0); id = 0; }
+  }
+  for (int i = 0; i < 2; i++) {
+    vec4 ball = i == 0 ? GLASS_BALL : MIRROR_BALL;
+    vec2 t = intersectSphere(ro, rd, ball.xyz, ball.w);
+    float th = t.x > 0.0 ? t.x : t.y;
+    if (th > 0.0 && th < best) { best = th; n = (ro + rd * th - ball.xyz) / ball.w; id = 1 + i; }
+  }
+  if (rd.y > 0.0) {
+    float tl = (2.4 - ro.y) / rd.y;
+    vec3 q = ro + rd * tl;
+    if (tl < best && abs(q.x) < LIGHT_HALF && abs(q.z) < LIGHT_HALF) { best = tl; n = vec3(0.0, -1.0, 0.0); id = 3; }
+  }
+  return id < 0 ? -1.0 : best;
+}
+void sceneMaterial(int id, vec3 p, out vec3 albedo, out vec3 emission, out int kind) {
+  kind = id == 1 ? 2 : id == 2 ? 1 : 0;
+  albedo = id == 0 ? vec3(0.7) : id == 3 ? vec3(0.0) : vec3(0.95);
+  emission = id == 3 ? vec3(LIGHT_LE) : vec3(0.0);
+}
+vec3 sceneEnvironment(vec3 rd) { return vec3(0.0); }
+vec3 sceneSampleLight(vec3 p, vec2 u, out vec3 wi, out float dist, out int lightId) {
+  lightId = 3;
+  vec3 q = vec3((u.x - 0.5) * 2.0 * LIGHT_HALF, 2.4, (u.y - 0.5) * 2.0 * LIGHT_HALF);
+  vec3 d = q - p;
+  dist = length(d);
+  wi = d / dist;
+  float area = 4.0 * LIGHT_HALF * LIGHT_HALF;
+  return wi.y > 0.0 ? vec3(LIGHT_LE) * wi.y * area / (dist * dist) : vec3(0.0);
+}
+float sceneLightPdf(vec3 p, vec3 wi, float t, int lightId) {
+  return wi.y > 0.0 ? t * t / (wi.y * 4.0 * LIGHT_HALF * LIGHT_HALF) : 0.0;
+}
+int sceneCausticSphere(int i, out vec4 ball) {
+  ball = i == 0 ? GLASS_BALL : MIRROR_BALL;
+  return i < 2 ? 1 + i : -1;
+}
+void camera(vec2 uv, out vec3 ro, out vec3 rd) {
+  ro = vec3(0.0, 1.3, 2.6);
+  rd = normalize(vec3(uv * 0.55, -1.0) + vec3(0.0, -0.35, 0.0));
+}`,
+  ', causticSphere = sceneCausticSphere',
+);
+
+describe('path tracing: caustics sampled through the balls (manifold next-event estimation)', () => {
+  const size = 24;
+  const rmse = (a, b) => Math.sqrt(a.reduce((sum, v, i) => sum + (v - b[i]) ** 2, 0) / a.length);
+  const long = async (caustics, samples, offset) => {
+    const out = new Float64Array(size * size * 3);
+    for (let done = 0; done < samples; done += 512) {
+      const part = await render(BALLS, {
+        size,
+        samples: 512,
+        offset: offset + done,
+        defines: { PATH_MIS: 1, PATH_CAUSTICS: caustics },
+      });
+      for (let i = 0; i < out.length; i++) out[i] += (part[i] * 512) / samples;
+    }
+    return out;
+  };
+
+  it('converges to what the paths find by chance, with less noise', async () => {
+    const reference = await long(0, 8192, 20_000_000);
+    const sampled = await long(1, 2048, 40_000_000);
+    const bias = (mean(sampled) - mean(reference)) / mean(reference);
+    const [plain64, sampled64] = [
+      await render(BALLS, { size, samples: 64, defines: { PATH_MIS: 1, PATH_CAUSTICS: 0 } }),
+      await render(BALLS, { size, samples: 64, defines: { PATH_MIS: 1, PATH_CAUSTICS: 1 } }),
+    ];
+    // The bright spot under the glass ball, where paths find the light through it often, is theirs by MIS (there
+    // the sampled chains crowd into the caustic's fold, and their weight grows without bound); elsewhere, the chains.
+    const dim = (image) => image.filter((v, i) => Math.max(...reference.slice(i - (i % 3), i - (i % 3) + 3)) < 1);
+    const off = rmse(dim(sampled64), dim(sampled)) / rmse(dim(plain64), dim(reference));
+    console.log(
+      `caustics: sampled mean ${(bias * 100).toFixed(3)}% off the plain paths' 8192-sample image (RMSE between them ${rmse(sampled, reference).toExponential(3)}); RMSE at 64 spp: plain ${rmse(plain64, reference).toExponential(3)}, sampled ${rmse(sampled64, sampled).toExponential(3)}; off the bright spot, sampled ${off.toFixed(2)}x plain`,
+    );
+    expect(Math.abs(bias)).toBeLessThan(0.015);
+    expect(rmse(sampled64, sampled)).toBeLessThan(rmse(plain64, reference));
+    expect(off).toBeLessThan(0.9);
   });
 });
 
