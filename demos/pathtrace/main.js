@@ -80,4 +80,9 @@ export function pathTracedDemo(fragmentShader, quality = pathQuality) {
   };
 }
 
-export default { name: 'pathtrace', ...pathTracedDemo(fragmentShader, cornellQuality) };
+export default {
+  name: 'pathtrace',
+  ...pathTracedDemo(fragmentShader, cornellQuality),
+  // Its first frame is the draft preset's program: the sampled caustics add a second to the build of balanced's.
+  draftPreset: 'draft',
+};

@@ -26,6 +26,7 @@ export function createStage(element, scene, renderer) {
     fragmentShader: inputs.fragmentShader,
     defines: inputs.defines,
     refinedDefines: inputs.refinedDefines,
+    draftDefines: inputs.draftDefines,
     uniforms: { ...scene.uniforms, ...toy?.uniforms, ...inputs.uniforms },
     glslVersion: scene.glslVersion ?? null,
     accumulate: scene.accumulate ?? null,

@@ -7,7 +7,8 @@ import { StagePart } from './StagePart.js';
  * the draft shows at once and the full frame follows at the next display frame. A frozen clock
  * (a capture, ?t= or ?frame=) draws in full from the first frame, so captures and goldens never
  * see the draft. A scene asks for it with `draftFirst: true`, or a number, the draft's scale
- * (0.1..1; docs/runtime.md).
+ * (0.1..1; docs/runtime.md). Where the scene names a cheaper preset for it (`draftPreset`: the Stage's
+ * draftDefines), the draft is that program's, and the full one is linked before the next frame.
  */
 export class FirstDraft extends StagePart {
   constructor(stage, draftScale = DRAFT_SCALE) {
@@ -22,7 +23,9 @@ export class FirstDraft extends StagePart {
   }
 
   draw() {
-    if (this.drafting && !this.stage.clock.frozen) this.stage.invalidate(); // the full frame next
+    const frozen = this.stage.clock.frozen;
+    if (!this.drafting || frozen) this.stage.linkAfterDraft(); // a cheaper draft program's full one, before it draws
+    if (this.drafting && !frozen) this.stage.invalidate(); // the full frame next
     this.drafting = false;
     return false;
   }

@@ -27,7 +27,8 @@ export class Stage {
   /**
    * @param {HTMLCanvasElement} canvas its CSS size sets the frame's size
    * @param {object} options fragmentShader, uniforms, defines, glslVersion, output, accumulate,
-   *   builtins, maxPixelRatio, refine, refinedDefines, prepasses, draftFirst, denoise, onErrors: see docs/runtime.md
+   *   builtins, maxPixelRatio, refine, refinedDefines, prepasses, draftFirst, draftDefines, denoise, onErrors: see
+   *   docs/runtime.md
    */
   constructor(canvas, options) {
     const { fragmentShader, uniforms, defines = {}, glslVersion = null, accumulate = null } = options;
@@ -59,8 +60,25 @@ export class Stage {
     this.clock = this.scheduler.clock;
     this.onContextRestored = () => this.restore();
     this.renderer.domElement.addEventListener('webglcontextrestored', this.onContextRestored);
-    this.setShader(fragmentShader, defines, options.refinedDefines ?? null);
+    this.linkFirst(fragmentShader, defines, options);
     this.watchInput();
+  }
+
+  /**
+   * The first program: a live page's draft (draftFirst) links the cheaper one the scene names (draftDefines) where
+   * it compiles, and the full one after it (linkAfterDraft); else the full one.
+   */
+  linkFirst(source, defines, options) {
+    const full = { source, defines, refined: options.refinedDefines ?? null };
+    const draft = options.draftFirst && !this.clock.frozen ? (options.draftDefines ?? null) : null;
+    if (draft && this.setShader(source, draft, null).length === 0) this.afterDraft = full;
+    else this.setShader(full.source, full.defines, full.refined);
+  }
+
+  /** The full program after a draft's (FirstDraft, before the frame after it), unless another was linked since. */
+  linkAfterDraft() {
+    const full = this.afterDraft;
+    if (full) this.setShader(full.source, full.defines, full.refined);
   }
 
   /** The parts the options ask for, in drawing order: the first to draw the output ends the frame. */
@@ -128,6 +146,7 @@ export class Stage {
    * if not, the previous one keeps running. Uniform values and the clock are kept. @returns {object[]} errors ([]: linked)
    */
   setShader(source, defines, refined = defines === undefined ? this.refinedDefines : null) {
+    this.afterDraft = null; // a program linked now replaces a draft's, and what was to follow it
     const errors = this.pass.compile(this.renderer, source, defines ?? this.pass.defines);
     if (!errors?.length) this.refinedDefines = refined;
     return this.linked(errors);

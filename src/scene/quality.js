@@ -102,7 +102,7 @@ export function qualityDefines(quality, values, { live = false, view = 'off' } =
 /**
  * What a scene compiles with: its source (knob uniforms declared on top), its defines (the
  * scene's own, then the quality knobs', then `extraDefines`), the knob uniforms, and the
- * defines of its refined samples (refinedDefines). Without a knob table (or without a state)
+ * defines of its refined samples (refinedDefines) and of a first draft's program (draftDefines). Without a knob table (or without a state)
  * the scene compiles as it is.
  * @param {{ fragmentShader: string, defines?: object, quality?: object|null }} scene
  * @param {{ values: object, live?: boolean, view?: string }|null} state
@@ -110,13 +110,20 @@ export function qualityDefines(quality, values, { live = false, view = 'off' } =
 export function sceneInputs(scene, state, extraDefines = {}) {
   const { fragmentShader, defines = {}, quality = null } = scene;
   if (!quality || !state)
-    return { fragmentShader, defines: { ...defines, ...extraDefines }, uniforms: {}, refinedDefines: null };
+    return {
+      fragmentShader,
+      defines: { ...defines, ...extraDefines },
+      uniforms: {},
+      refinedDefines: null,
+      draftDefines: null,
+    };
   const q = qualityDefines(quality, state.values, { live: state.live, view: state.view });
   return {
     fragmentShader: q.declarations ? `${q.declarations}\n${fragmentShader}` : fragmentShader,
     defines: { ...defines, ...q.defines, ...extraDefines },
     uniforms: q.uniforms,
     refinedDefines: refinedDefines(scene, state, extraDefines),
+    draftDefines: draftDefines(scene, state, extraDefines),
   };
 }
 
@@ -139,6 +146,21 @@ export function refinedDefines(scene, state, extraDefines = {}) {
   const up = refinedPreset(scene.quality, state);
   if (!up) return null;
   const q = qualityDefines(scene.quality, scene.quality.presets[up], { view: state.view });
+  return { ...scene.defines, ...q.defines, ...extraDefines };
+}
+
+/**
+ * The defines of a first frame drawn as a draft (Stage's draftDefines): the preset a scene names for it
+ * (`draftPreset`, a cheaper program to link first), while the knobs sit on another preset, compiled in, with no
+ * debug view; else null (the draft is the shown program at a smaller size).
+ */
+export function draftDefines(scene, state, extraDefines = {}) {
+  const { quality, draftPreset } = scene;
+  if (!draftPreset || !quality?.presets?.[draftPreset] || !state || state.live) return null;
+  if ((state.view ?? 'off') !== 'off') return null;
+  const compiled = quality.knobs.filter((k) => k.define).map((k) => k.name);
+  if (samePreset(quality.presets[draftPreset], state.values, compiled)) return null;
+  const q = qualityDefines(quality, quality.presets[draftPreset], { view: state.view });
   return { ...scene.defines, ...q.defines, ...extraDefines };
 }
 

@@ -14,17 +14,23 @@ export class DemoSource {
   }
 
   get scene() {
-    return { fragmentShader: this.source, defines: this.demo.defines, quality: this.quality };
+    return {
+      fragmentShader: this.source,
+      defines: this.demo.defines,
+      quality: this.quality,
+      draftPreset: this.demo.draftPreset,
+    };
   }
 
   /** The Stage's options for the first compile. */
   stageOptions() {
     const inputs = sceneInputs(this.scene, this.state, this.extraDefines);
-    const { fragmentShader, defines, refinedDefines } = inputs;
+    const { fragmentShader, defines, refinedDefines, draftDefines } = inputs;
     return {
       fragmentShader,
       defines,
       refinedDefines,
+      draftDefines,
       uniforms: { ...this.demo.uniforms, ...inputs.uniforms },
       accumulate: this.demo.accumulate,
       prepasses: this.demo.prepasses,

@@ -41,6 +41,40 @@ describe('a demo that asks for a draft first (draftFirst)', () => {
   }
 });
 
+describe('a demo that names a cheaper program for its draft (draftPreset)', () => {
+  // The path tracer's balanced preset samples caustics through its balls, which makes its program's build a second
+  // longer: its first frame is the draft preset's program, and balanced's is linked before the next frame.
+  it("pathtrace: the first program linked is the draft preset's, then the preset shown; a capture draws the latter", async () => {
+    const page = await browser().newPage();
+    await page.setViewport({ width: 320, height: 200, deviceScaleFactor: 1 });
+    // The fragment shaders the page compiles, in order: their PATH_CAUSTICS (0 in draft, 1 in balanced).
+    await page.evaluateOnNewDocument(() => {
+      window.compiled = [];
+      const shaderSource = WebGL2RenderingContext.prototype.shaderSource;
+      WebGL2RenderingContext.prototype.shaderSource = function (shader, source) {
+        const define = /#define PATH_CAUSTICS (\d+)/.exec(source);
+        if (define) window.compiled.push(define[1]);
+        return shaderSource.call(this, shader, source);
+      };
+    });
+    const compiledBy = async (query) => {
+      await page.goto(`${siteUrl}${demoPath('pathtrace')}${query}`, { waitUntil: 'load' });
+      return page.evaluate(async () => {
+        await window.raylab.ready;
+        await window.raylab.stage.nextFrame();
+        return window.compiled;
+      });
+    };
+    const live = await compiledBy('');
+    const captured = await compiledBy('?t=0&size=64x36');
+    await page.close();
+    expect(live[0]).toBe('0');
+    expect(live).toContain('1');
+    // A capture may link the draft's program (its clock is frozen after the Stage is made) but draws the full one.
+    expect(captured.at(-1)).toBe('1');
+  });
+});
+
 // <raylab-scene> on the fixture page: the `draft` attribute, live (no time or spp attribute).
 async function elementFirstFrames(html) {
   const page = await browser().newPage();

@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { raymarchQuality } from '../../shaders/raymarch/quality.js';
-import { refinedDefines } from '../../src/scene/quality.js';
+import { draftDefines, refinedDefines } from '../../src/scene/quality.js';
 
 const scene = { fragmentShader: 'void main() {}', defines: { SCENE_CLIP: 1 }, quality: raymarchQuality };
 const state = (preset, more = {}) => ({
@@ -55,5 +55,26 @@ describe("a still scene's refined samples, one preset up", () => {
     expect(refinedDefines({ ...scene, quality: null }, null)).toBeNull();
     const odd = { ...raymarchQuality, refined: { balanced: 'missing', toString: 'high' } };
     expect(refinedDefines({ ...scene, quality: odd }, state('balanced'))).toBeNull();
+  });
+});
+
+describe("a first draft's own program, the preset a scene names for it (draftPreset)", () => {
+  const drafted = { ...scene, draftPreset: 'draft' };
+  it("is the named preset's defines, the scene's own and extra defines kept, while another preset is shown", () => {
+    expect(draftDefines(drafted, state('balanced'), { EXTRA: '2' })).toMatchObject({
+      SCENE_CLIP: 1,
+      EXTRA: '2',
+      RAYMARCH_STEPS: '32',
+      RAYMARCH_SHADOW_STEPS: '16',
+    });
+    expect(draftDefines(drafted, state('reference'))).toMatchObject({ RAYMARCH_STEPS: '32' });
+  });
+
+  it('is none when that preset is shown, live knobs or a debug view are on, or the scene names none', () => {
+    expect(draftDefines(drafted, state('draft'))).toBeNull();
+    expect(draftDefines(drafted, state('balanced', { live: true }))).toBeNull();
+    expect(draftDefines(drafted, state('balanced', { view: 'steps' }))).toBeNull();
+    expect(draftDefines(scene, state('balanced'))).toBeNull();
+    expect(draftDefines({ ...scene, draftPreset: 'missing' }, state('balanced'))).toBeNull();
   });
 });
