@@ -194,6 +194,17 @@ void pathMaterial(int id, vec3 p, out vec3 albedo, out vec3 emission, out int ki
 }
 
 #if PATH_CAUSTICS
+// How many balls causticSphere gives (at most 4).
+int pathCausticBalls() {
+  int balls = 0;
+  for (int i = 0; i < 4; i++) {
+    vec4 unused;
+    if (causticSphere(i, unused) < 0) break;
+    balls++;
+  }
+  return balls;
+}
+
 // Which of causticSphere's balls this id is (-1: none).
 int pathCausticBall(int id) {
   for (int i = 0; i < 4; i++) {
@@ -218,12 +229,7 @@ vec3 pathCausticLight(PathLobe lobe, vec3 p, float offset, vec2 u, int bounce, i
   along[0] = vec3(0.0, 1.0, 0.0);
   along[1] = vec3(0.0, 1.0, 0.0);
   ballId = -1;
-  int balls = 0;
-  for (int i = 0; i < 4; i++) {
-    vec4 unused;
-    if (causticSphere(i, unused) < 0) break;
-    balls++;
-  }
+  int balls = pathCausticBalls();
   if (balls == 0) return vec3(0.0);
   vec4 ball;
   int id = causticSphere(min(int(random01(rng) * float(balls)), balls - 1), ball);
@@ -274,12 +280,7 @@ vec3 pathCausticLight(PathLobe lobe, vec3 p, float offset, vec2 u, int bounce, i
 // pathCausticLight's pdf per solid angle at x of the chain a path found by chance: x to entry on ball i, out at
 // exit toward the light at y; eta 0 for a reflection.
 float pathCausticPdf(vec3 x, vec3 entry, vec3 exit, vec3 y, int i, float eta, int lightId) {
-  int balls = 0;
-  for (int j = 0; j < 4; j++) {
-    vec4 unused;
-    if (causticSphere(j, unused) < 0) break;
-    balls++;
-  }
+  int balls = pathCausticBalls();
   vec4 ball;
   int id = causticSphere(i, ball);
   vec3 albedo, emission;

@@ -75,10 +75,17 @@ export class Stage {
     else this.setShader(full.source, full.defines, full.refined);
   }
 
-  /** The full program after a draft's (FirstDraft, before the frame after it), unless another was linked since. */
+  /**
+   * The full program after a draft's (FirstDraft, as a frame starts: that frame draws it, so no other is asked
+   * for), unless another was linked since.
+   */
   linkAfterDraft() {
     const full = this.afterDraft;
-    if (full) this.setShader(full.source, full.defines, full.refined);
+    if (!full) return;
+    this.afterDraft = null;
+    const errors = this.pass.compile(this.renderer, full.source, full.defines);
+    if (errors?.length) this.refuse(errors);
+    else if (errors !== null) this.refinedDefines = full.refined;
   }
 
   /** The parts the options ask for, in drawing order: the first to draw the output ends the frame. */
