@@ -2,8 +2,8 @@ import { defineConfig } from 'vitest/config';
 
 // Slow suites CI runs after `npm test` (`npm run test:extra`): the live editor, the fuzzing
 // and the attack pages of hostile input, the path tracer's Monte Carlo statistics and
-// accumulation, the pruning pre-passes' cone march, and Shadertoy's media edges (loads that
-// wait out their 10 s deadline) and live inputs (a browser of their own).
+// accumulation, the pruning pre-passes' cone march and the floor light's bake, and Shadertoy's
+// media edges (loads that wait out their 10 s deadline) and live inputs (a browser of their own).
 const EXTRA = [
   'test/browser/editor.test.js',
   'test/browser/fuzz.test.js',
@@ -15,6 +15,7 @@ const EXTRA = [
   'test/browser/studio.test.js',
   'test/browser/hostile.test.js',
   'test/browser/cone.test.js',
+  'test/browser/floorLight.test.js',
 ];
 
 export default defineConfig({

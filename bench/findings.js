@@ -86,6 +86,11 @@ function compileFindings(slug, rows, row) {
     lines.push(
       `- **${slug}, bounding volumes** (the default: rays clipped to the shapes' box${slug === 'primitives' ? ', and a box around each row of shapes inside the distance' : ''}): ${spread(balanced)} and ${fmt(balanced.meanSteps)} steps per pixel; ${bounds.map((b) => `${b.label.replace('balanced, ', '')}: ${spread(b)}, ${fmt(b.meanSteps)} steps, ${ratio(b, balanced).text} the time (RMSE ${exp(b.rmse)})`).join('; ')}.`,
     );
+  const perPixel = rows.find((r) => r.id === 'floorlight:per-pixel');
+  if (perPixel)
+    lines.push(
+      `- **${slug}, the floor's light baked** (the default: the floor's soft shadow and AO drawn once into a 768 × 768 texture over where the shapes can shade it, with 8 AO samples, and read bilinearly; the shapes lit per pixel): ${spread(balanced)} against ${spread(perPixel)} with the floor lit per pixel, ${ratio(perPixel, balanced).text} the time; RMSE ${exp(balanced.rmse)} against ${exp(perPixel.rmse)}. The bake takes ${fmt(balanced.stillPrepassMs)} ms, drawn once per compile, not per view (the sun and the shapes are still).`,
+    );
   return lines;
 }
 

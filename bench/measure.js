@@ -278,20 +278,24 @@ async function pageTimeRound(ids, r, frames) {
   return out;
 }
 
-/** Every pre-pass of the page's stage drawn `draws` times, each time waited for by a 1-pixel read: ms per draw. */
-export async function timePrepasses(page, draws) {
-  return page.evaluate(pagePrepassTimes, draws);
+/**
+ * The page's stage's pre-passes (those of the samplers in `uniforms`, else every one) drawn `draws` times, each
+ * time waited for by a 1-pixel read: ms per draw.
+ */
+export async function timePrepasses(page, draws, uniforms = null) {
+  return page.evaluate(pagePrepassTimes, draws, uniforms);
 }
 
 // timePrepasses' loop, run in the page.
-async function pagePrepassTimes(draws) {
+async function pagePrepassTimes(draws, uniforms) {
   const { stage } = window.raylab;
   const gl = stage.renderer.getContext();
   const pixel = new Uint8Array(4);
   const times = [];
   for (let k = 0; k < draws; k++) {
     const started = performance.now();
-    for (const part of stage.parts.filter((p) => p.prepass)) part.pass.draw(stage.renderer, part.target);
+    for (const part of stage.parts.filter((p) => p.prepass && (!uniforms || uniforms.includes(p.spec.uniform))))
+      part.pass.draw(stage.renderer, part.target);
     stage.renderer.setRenderTarget(null);
     gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, pixel);
     times.push(performance.now() - started);

@@ -40,7 +40,7 @@ async function settle(page, settings) {
 // In the page: the cone target read back, its mean steps a block.
 function coneStats() {
   const { stage } = window.raylab;
-  const { target } = stage.parts.find((p) => p.prepass);
+  const { target } = stage.parts.find((p) => p.prepass && p.spec.uniform === 'raymarchCone');
   const data = new Float32Array(target.width * target.height * 4);
   stage.renderer.readRenderTargetPixels(target, 0, 0, target.width, target.height, data);
   stage.renderer.setRenderTarget(null);
@@ -68,7 +68,10 @@ async function measureOne(bench, slug) {
   );
   const times = Object.fromEntries(SETTINGS.map((s) => [s.key, fasterTwin(timed, s.key)]));
   await releaseVariants(page);
-  const pre = { times: await timePrepasses(page, bench.quick ? 3 : 9), ...(await page.evaluate(coneStats)) };
+  const pre = {
+    times: await timePrepasses(page, bench.quick ? 3 : 9, ['raymarchCone']),
+    ...(await page.evaluate(coneStats)),
+  };
   const pixels = bench.size[0] * bench.size[1];
   await page.close();
   const off = rows[0];

@@ -11,6 +11,7 @@ import {
   maskDifference,
   measureSetting,
   releaseVariants,
+  timePrepasses,
   timeRounds,
   twinId,
 } from './measure.js';
@@ -66,6 +67,16 @@ async function timePlan(bench, page, slug, rows) {
   );
 }
 
+// A still pre-pass (a bake, drawn once per compile) timed at balanced, on the balanced row.
+async function timeStillPrepasses(bench, page, rows) {
+  const still = await page.evaluate(() =>
+    window.raylab.stage.parts.filter((p) => p.prepass && p.spec.still).map((p) => p.spec.uniform),
+  );
+  if (still.length === 0) return;
+  const balanced = rows.find((r) => r.id === 'preset:balanced');
+  balanced.stillPrepassMs = median(await timePrepasses(page, bench.quick ? 2 : 5, still));
+}
+
 // Masks against plain sphere tracing (omega 1) for the over-relaxation rows (sweep demos only).
 function masksVsPlain(rows) {
   const byId = (id) => rows.find((r) => r.id === id);
@@ -89,6 +100,7 @@ export async function measureDemo(bench, slug, sweeps) {
     await loadBefore(page, commit, `demos/${slug}/scene.glsl`);
   const rows = await compilePlan(bench, page, slug, plan);
   await timePlan(bench, page, slug, rows);
+  await timeStillPrepasses(bench, page, rows);
   masksVsPlain(rows);
   await page.close();
   return rows.map(({ mask, ...rest }) => rest);

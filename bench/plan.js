@@ -151,6 +151,12 @@ function addBounds(add, slug) {
       live: false,
       defines: { PRIMITIVES_BOUNDS: 1 },
     });
+    // The floor's shadow and AO marched per pixel, as before their bake (floorLightPrepass.js).
+    add('floorlight:per-pixel', 'balanced, the floor lit per pixel (no bake)', 'floorlight', {
+      preset: 'balanced',
+      live: false,
+      values: { floorlight: 0 },
+    });
   }
 }
 

@@ -21,6 +21,7 @@ const colour = {
   before: '#393b79',
   uniforms: '#ff7f0e',
   bounds: '#2ca02c',
+  floorlight: '#e6550d',
 };
 
 // A named point's label: the default says so; an earlier build, below its point, by its commit

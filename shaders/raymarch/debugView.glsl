@@ -6,6 +6,7 @@ options:
   - RAYMARCH_VIEW_MAX_STEPS: RAYMARCH_MAX_STEPS or 128, the top of the heat scale
   - RAYMARCH_VIEW_MAX_DEPTH: RAYMARCH_MAX_DIST or 100.0, black in the depth view (logarithmic)
   - RAYMARCH_CONE_PASS: 0, 1: the cone pre-pass's output, whatever the view: (t, steps, status) of its march
+  - RAYMARCH_FLOOR_LIGHT_PASS: 0, 1: the floor light's bake, whatever the view: hit.xyz as renderOnFloor sets it
 exact: n/a; applied to the final display colour; with RAYMARCH_VIEW 0 it returns the colour unchanged and
   compiles to nothing
 range: hit as returned by raymarch (t, steps, status, d); normal unit, or anything on a miss
@@ -17,6 +18,9 @@ source: raylab (a plain five-colour ramp); the views follow the debug modes of I
 #endif
 #ifndef RAYMARCH_CONE_PASS
 #define RAYMARCH_CONE_PASS 0
+#endif
+#ifndef RAYMARCH_FLOOR_LIGHT_PASS
+#define RAYMARCH_FLOOR_LIGHT_PASS 0
 #endif
 #ifndef RAYMARCH_VIEW_MAX_STEPS
 #ifdef RAYMARCH_MAX_STEPS
@@ -48,7 +52,7 @@ vec3 debugViewRamp(float x) {
 }
 
 vec3 debugView(vec3 colour, vec4 hit, vec3 normal, vec2 fragCoord, vec2 resolution) {
-#if RAYMARCH_CONE_PASS
+#if RAYMARCH_CONE_PASS || RAYMARCH_FLOOR_LIGHT_PASS
   return hit.xyz;
 #elif RAYMARCH_VIEW == 1
   if (fragCoord.y < 6.0) return debugViewRamp(fragCoord.x / resolution.x);

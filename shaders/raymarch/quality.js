@@ -81,6 +81,8 @@ export const raymarchQuality = {
     // Not in these presets: a demo that declares the cone pre-pass (conePrepass.js) adds it to
     // its own copy, on where it pays (bench/part-cone.js); elsewhere it would read nothing.
     { name: 'cone', label: 'start at the cone pre-pass', define: 'RAYMARCH_CONE_START', type: 'bool' },
+    // Likewise a demo that declares the floor light's bake (floorLightPrepass.js).
+    { name: 'floorlight', label: 'floor shadow and AO from their bake', define: 'RAYMARCH_FLOOR_LIGHT', type: 'bool' },
   ],
   presets: {
     // Cheap: half of each side (pixelscale: a quarter of the pixels), few primary steps and a coarse hit,

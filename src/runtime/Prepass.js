@@ -35,12 +35,15 @@ export class Prepass extends StagePart {
    * @param {import('./Stage.js').Stage} stage
    * @param {{ uniform: string, fragmentShader?: string, fromScene?: { defines: object },
    *   size: (width: number, height: number) => [number, number], format?: 'float'|'uint'|'int',
-   *   defines?: object, optional?: boolean }} spec uniform: the sampler the scene's shader reads;
+   *   defines?: object, optional?: boolean, still?: boolean }} spec uniform: the sampler the scene's shader reads;
    *   fragmentShader: GLSL ES 3.00 declaring its own `out` (uvec4 for uint); fromScene: instead,
    *   the scene's own shader and defines with these added; size: the target's size for a frame
    *   of width × height; optional: it only speeds the scene up (the scene's pass does without
    *   it), so a live page's first frame does not wait for its compile: it starts from the second
-   *   (a frozen clock, a capture, draws it from the first, so that every frame is the same)
+   *   (a frozen clock, a capture, draws it from the first, so that every frame is the same);
+   *   still: what it draws depends on its shader alone (not the view, the mouse, the frame's size
+   *   or time: a static scene's light baked once), so it is drawn once per compile and target
+   *   size, not again on a changed frame
    */
   constructor(stage, spec) {
     super();
@@ -64,7 +67,9 @@ export class Prepass extends StagePart {
   /** A prepass of the scene's own shader follows the scene: compiled again when it is. */
   follow() {
     const next = this.follower?.next();
-    if (next) this.errors = this.compile(next.source, next.defines);
+    if (!next) return;
+    this.errors = this.compile(next.source, next.defines);
+    this.drawn = false;
   }
 
   get prepass() {
@@ -76,14 +81,24 @@ export class Prepass extends StagePart {
     return !this.pass.reads(this.stage.builtins.timeNames);
   }
 
-  /** Its target's bytes, spread over the frame's pixels (a 16-byte texel per tile of many pixels). */
+  /** Its target's bytes, spread over the frame's pixels (a 16-byte texel per tile of many pixels); 0 at a fixed size. */
   get bytesPerPixel() {
     const [w, h] = this.spec.size(1024, 1024);
-    return (16 * w * h) / (1024 * 1024);
+    return this.fixedSize ? 0 : (16 * w * h) / (1024 * 1024);
+  }
+
+  /** A target whose size does not follow the frame's (a bake over the floor): its bytes. */
+  get fixedBytes() {
+    const [w, h] = this.spec.size(1024, 1024);
+    return this.fixedSize ? 16 * w * h : 0;
+  }
+
+  get fixedSize() {
+    return String(this.spec.size(1024, 1024)) === String(this.spec.size(2048, 2048));
   }
 
   reset() {
-    this.drawn = false;
+    if (!this.spec.still) this.drawn = false;
   }
 
   draw(frame) {
@@ -94,7 +109,7 @@ export class Prepass extends StagePart {
     const [w, h] = this.spec.size(frame.width, frame.height).map((n) => Math.max(1, Math.ceil(n)));
     const resized = this.fit(w, h);
     const animated = this.pass.reads(this.stage.builtins.timeNames);
-    if (!resized && this.drawn && !frame.changed && !animated) return false;
+    if (!resized && this.drawn && (this.spec.still || !frame.changed) && !animated) return false;
     this.pass.draw(frame.renderer, this.target);
     frame.renderer.setRenderTarget(null);
     this.drawn = true;

@@ -2,6 +2,7 @@ import { beforeAll, describe, expect, inject, it } from 'vitest';
 import { PNG } from 'pngjs';
 import { capturePage } from '../../src/testing/capture.js';
 import { useBrowser } from '../helpers/useBrowser.js';
+import { offShare } from '../helpers/offShare.js';
 
 // The cone pre-pass (shaders/raymarch/raymarchConePass.glsl, conePrepass.js): one cone per
 // 8 × 8 block, at 1/8 of each side, gives every primary ray of the block a start it can begin
@@ -78,16 +79,6 @@ function perPixel(raw, cone) {
 }
 
 const meanSteps = (pixels) => pixels.reduce((s, p) => s + p.steps, 0) / pixels.length;
-
-/** Share of pixels off by more than 2/255 in a channel (the golden comparison's tolerance). */
-function offShare(a, b) {
-  let off = 0;
-  for (let i = 0; i < a.length; i += 4) {
-    const byte = (v) => Math.round(Math.min(1, Math.max(0, v)) * 255);
-    if ([0, 1, 2].some((c) => Math.abs(byte(a[i + c]) - byte(b[i + c])) > 2)) off++;
-  }
-  return off / (a.length / 4);
-}
 
 describe('the cone pre-pass', () => {
   it("covers every ray of its block and a pixel around it (float64, cameraRay's rays)", () => {
