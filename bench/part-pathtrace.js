@@ -26,7 +26,9 @@ async function gather({ settings, until, fresh }) {
     const errors = setQuality({ preset: settings.preset, values: settings.values });
     if (settings.baseline) errors.push(...stage.setShader(window.raylabBaseline, stage.pass.defines));
     if (errors.length) throw new Error(errors.map((e) => e.message).join('; '));
-    stage.setTargetSamples(1 << 30); // unfiltered: the denoiser is read on its own (readDenoised)
+    // A count is the goal, so that no frame drawn before the read adds a batch (a run asked for 64 could read 128);
+    // unfiltered either way: the denoiser is read on its own (readDenoised).
+    stage.setTargetSamples(until.count ?? 1 << 30);
     stage.invalidate();
     await stage.nextFrame(); // links, and starts the accumulation over
     stage.invalidate();
@@ -102,7 +104,7 @@ function errors(image, reference) {
 // The integrators: the baseline's shader, the regularised one before caustics were sampled, and today's default.
 const INTEGRATORS = [
   { id: 'baseline', label: `before (${BASELINE})`, baseline: true, values: {} },
-  { id: 'regularised', label: 'regularised (reg 0.3)', baseline: false, values: { reg: 0.3, caustics: 0 } },
+  { id: 'regularised', label: 'regularised (reg 0.3)', baseline: false, values: { reg: 0.3, caustics: 0, rr: 3 } },
   { id: 'today', label: 'caustics sampled (default)', baseline: false, values: {} },
 ];
 

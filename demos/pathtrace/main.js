@@ -50,6 +50,9 @@ export const pathQuality = {
 
 // The Cornell box's table: the same knobs, and its balls' caustics sampled through them (manifold NEE) at the
 // first diffuse hits past the draft; regularisation smooths the rest (light that meets the balls later on).
+// Russian roulette from the sixth bounce, not the third: in a closed box of bright walls a path still carries
+// much of its light there, and a killed one's share, weighed onto the survivors, was a good part of the noise
+// (bench/REPORT.md, the path tracer: less error at equal samples and at equal time).
 const CAUSTICS = {
   name: 'caustics',
   label: 'caustics sampled through the balls from the first N diffuse hits (manifold NEE; 0 off)',
@@ -62,8 +65,8 @@ export const cornellQuality = {
   knobs: [...pathQuality.knobs, CAUSTICS],
   presets: {
     draft: { ...pathQuality.presets.draft, caustics: 0 },
-    balanced: { ...pathQuality.presets.balanced, caustics: 1 },
-    high: { ...pathQuality.presets.high, caustics: 2 },
+    balanced: { ...pathQuality.presets.balanced, caustics: 1, rr: 6 },
+    high: { ...pathQuality.presets.high, caustics: 2, rr: 6 },
     reference: { ...pathQuality.presets.reference, caustics: 32 },
   },
   default: 'balanced',
