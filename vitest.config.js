@@ -2,8 +2,9 @@ import { defineConfig } from 'vitest/config';
 
 // Slow suites CI runs after `npm test` (`npm run test:extra`): the live editor, the fuzzing
 // and the attack pages of hostile input, the path tracer's Monte Carlo statistics and
-// accumulation, the pruning pre-passes' cone march and the floor light's bake, and Shadertoy's
-// media edges (loads that wait out their 10 s deadline) and live inputs (a browser of their own).
+// accumulation, the pruning pre-passes' cone march and the floor light's bake, a first frame's
+// draft (page loads timed live), and Shadertoy's media edges (loads that wait out their 10 s
+// deadline) and live inputs (a browser of their own).
 const EXTRA = [
   'test/browser/editor.test.js',
   'test/browser/fuzz.test.js',
@@ -16,6 +17,7 @@ const EXTRA = [
   'test/browser/hostile.test.js',
   'test/browser/cone.test.js',
   'test/browser/floorLight.test.js',
+  'test/browser/firstDraft.test.js',
 ];
 
 export default defineConfig({
