@@ -138,6 +138,15 @@ function presetFindings(slug, rows, row) {
     lines.push(
       `  Today's default against ${before.settings.before}'s (its shader at the same balanced preset, measured in this run): ${fmt(balanced.ms)} ms against ${fmt(before.ms)} ms, ${before.settings.before} over today ${speed.text}; RMSE ${exp(balanced.rmse)} against ${exp(before.rmse)}. The claim "the default at least 2× faster at equal or lower RMSE" ${verdict(claim)}.`,
     );
+    // Any setting of this run, as a default would be: the fastest at no more error than the old default's.
+    const fastest = rows
+      .filter((r) => r.kind !== 'cost' && r.kind !== 'before' && r.rmse > 0 && r.rmse <= before.rmse)
+      .sort((a, b) => a.ms - b.ms)[0];
+    const best = fastest && ratio(before, fastest);
+    if (fastest)
+      lines.push(
+        `  The fastest setting measured at an error no worse than ${before.settings.before}'s: ${fastest.label} (${fastest.kind}), ${spread(fastest)}, RMSE ${exp(fastest.rmse)}; ${before.settings.before} over it ${best.text}. As a default it ${best.value >= 2 ? 'would' : 'would not'} be 2× faster.`,
+      );
   }
   const proposal = rows.find((r) => r.id === 'proposal:balanced');
   if (proposal) {

@@ -196,6 +196,16 @@ export function demoPlan(slug, sweeps) {
       live: false,
       before: BEFORE,
     });
+    // The knobs that each saved time at no more error than 5253abe's, together (docs/speed-and-accuracy.md).
+    const shapes = slug === 'primitives';
+    const combined = shapes
+      ? 'no bounding volumes, proposed balanced, 4 AO samples, no runner-up'
+      : 'proposed balanced, 4 AO samples';
+    add('combined:knobs', `the knobs combined (${combined})`, 'combined', {
+      preset: 'balanced',
+      values: { ...PROPOSED_BALANCED, ao: 4 },
+      defines: shapes ? { PRIMITIVES_BOUNDS: 0, RAYMARCH_RUNNER_UP: 0 } : {},
+    });
     addSweeps(add, slug, sweeps);
     addBounds(add, slug);
     addCosts(add);

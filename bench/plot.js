@@ -22,6 +22,7 @@ const colour = {
   uniforms: '#ff7f0e',
   bounds: '#2ca02c',
   floorlight: '#e6550d',
+  combined: '#7b4173',
 };
 
 // A named point's label: the default says so; an earlier build, below its point, by its commit

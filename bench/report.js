@@ -13,6 +13,7 @@ import { checkResults } from './rows.js';
 import { pruneSection } from './section-prune.js';
 import { coneSection } from './section-cone.js';
 import { shardsSection } from './section-shards.js';
+import { rendererSection } from './section-renderer.js';
 import {
   baselines,
   costSection,
@@ -50,6 +51,7 @@ export function writeReport(results, dir, name = 'REPORT.md') {
   if (results.extra.depthRange) out.push(...depthRangeSection(results.extra.depthRange));
   if (results.extra.prune) out.push(...pruneSection(results.extra.prune));
   if (results.extra.cone) out.push(...coneSection(results.extra.cone));
+  if (results.extra.renderer) out.push(...rendererSection(results.extra.renderer));
   if (results.extra.multipass) out.push(...multipassSection(results.extra.multipass));
   if (results.extra.export) out.push(...exportSection(results.extra.export));
   if (results.extra.pathtrace) out.push(...pathtraceSection(results.extra.pathtrace));

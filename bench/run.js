@@ -22,6 +22,7 @@ import { measureSound } from './part-sound.js';
 import { measurePrune } from './part-prune.js';
 import { measureCone } from './part-cone.js';
 import { measureShards } from './part-shards.js';
+import { measureRenderer } from './part-renderer.js';
 import { ALL_DEMOS, QUICK_DEMOS, sweepValues } from './plan.js';
 import { checkResults, writeReport } from './report.js';
 
@@ -94,6 +95,7 @@ try {
   if (part('depth')) Object.assign(results.extra, await measureDepth(bench));
   if (part('prune')) results.extra.prune = await measurePrune(bench);
   if (part('cone')) results.extra.cone = await measureCone(bench);
+  if (part('renderer')) results.extra.renderer = await measureRenderer(bench);
   if (part('adaptive')) results.extra.adaptive = await measureAdaptive(bench);
   if (part('multipass')) results.extra.multipass = await measureMultipass(bench);
   if (part('export')) results.extra.export = await measureExport(bench);

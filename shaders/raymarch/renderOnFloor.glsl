@@ -57,8 +57,8 @@ vec2 renderOnFloorLight(vec3 p, vec3 sun, float penumbra, float top, float shado
   float shadowEnd = min(shadowMax, (top - p.y) / (sun.y - penumbra));
   float shadow = softShadowInBox(p + n * 0.002, sun, 0.02, shadowEnd, penumbra, boxCentre, boxHalf);
   float ao = 1.0;
-  // At least twice the farthest sample from every shape, each sample sees the floor alone: AO is 1. A one-trip loop,
-  // so that the bake's texels clear of the shapes (most of them) skip the samples.
+  // At least twice the farthest sample from every shape, each sample sees the floor alone: AO is 1. Behind a branch,
+  // calcAO's loop stops after one trip where no texel of four needs it (most of the bake's texels).
   for (int near = 0; near < 1; near++) {
     if (shapes(p) >= 2.0 * (float(RAYMARCH_AO_DISTANCE) + 0.01)) break;
     ao = calcAOInBox(p, n, true, boxCentre, boxHalf);
@@ -88,8 +88,8 @@ vec3 renderOnFloor(vec3 eye, vec3 rd, vec3 sun, float penumbra, float floorY, fl
     // Past the height where h >= top - y >= penumbra * t, nothing can shade the ray: stop there.
     float shadowEnd = min(shadowMax, (top - p.y) / (sun.y - penumbra));
 #if RAYMARCH_FLOOR_CLIP
-    // A loop of at most one trip, not a ?: or an if: software GL runs both sides of a branch
-    // (docs/speed-and-accuracy.md), and the floor, whose normal is known, is most of the frame.
+    // The shapes' light behind one branch (a loop of at most one trip): the floor, whose normal is known, is most of
+    // the frame, and where no pixel of four is a shape's the loops stop after one trip (docs/speed-and-accuracy.md).
     n = vec3(0.0, 1.0, 0.0);
 #if RAYMARCH_FLOOR_LIGHT
     vec2 light = floorLightRead(p.xz, floorLightRect(sun, penumbra, floorY, top, boxCentre, boxHalf, shadowMax));
